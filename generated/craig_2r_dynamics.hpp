@@ -130,6 +130,7 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
+
 // Lanes<Scalar, W>::type: W values of Scalar, one per output tau_i, for the derivative
 // functions' reverse mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
 // a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
@@ -710,36 +711,36 @@ void inverse_dynamics_derivatives(
   r2[0] = Scalar(1);
   r2[1] = Scalar(1);
   // Link 1, outward
-  const Scalar t0 = c1 * p.g;
+  const Scalar t0 = c1*p.g;
   const Scalar t2 = p.m1 + p.m2;
   const Scalar t4 = t2*p.l1;
   // Link 2, outward
   const Scalar t5 = qdd[0] + qdd[1];
-  const Scalar t6 = s1 * p.g - (qd[0] * qd[0]) * p.l1;
+  const Scalar t6 = s1*p.g - (qd[0]*qd[0])*p.l1;
   const Scalar t7 = t0 + p.l1*qdd[0];
   const Scalar t8 = qd[0] + qd[1];
-  const Scalar t9 = (t8 * t8);
+  const Scalar t9 = (t8*t8);
   const Scalar t11 = p.l2*p.m2;
-  const Scalar t12 = t11 * t5;
+  const Scalar t12 = t11*t5;
   // Link 2, inward
-  const Vec r3 = p.l1 * r0;
-  const Scalar t15 = -t9 * t11;
-  const Scalar t16 = -s2 * t11;
-  const Vec r4 = t11 * r2;
-  const Vec r5 = t16 * r3;
-  const Scalar t17 = t8 * Scalar(2);
-  const Vec r6 = r5 * t17;
-  const Vec r7 = c2 * r4;
-  const Vec r8 = -s2 * r4;
-  const Scalar t18 = -Scalar(2) * p.l1 * qd[0];
-  const Vec r9 = r7 + t4 * r0;
-  const Vec r10 = r9 * p.g;
-  const Vec r11 = t7 * r4 + t12 * r3;
-  const Vec r12 = r6 + r8 * t18;
-  const Vec r13 = r8 * p.g;
-  const Vec r14 = t15 * r3 - t6 * r4;
-  const Vec r15 = r13 * c1 - r10 * s1;
-  const Vec r16 = r14 * c2 - r11 * s2;
+  const Vec r3 = p.l1*r0;
+  const Scalar t15 = -t9*t11;
+  const Scalar t16 = -s2*t11;
+  const Vec r4 = t11*r2;
+  const Vec r5 = t16*r3;
+  const Scalar t17 = t8*Scalar(2);
+  const Vec r6 = r5*t17;
+  const Vec r7 = c2*r4;
+  const Vec r8 = -s2*r4;
+  const Scalar t18 = -Scalar(2)*p.l1*qd[0];
+  const Vec r9 = r7 + t4*r0;
+  const Vec r10 = r9*p.g;
+  const Vec r11 = t7*r4 + t12*r3;
+  const Vec r12 = r6 + r8*t18;
+  const Vec r13 = r8*p.g;
+  const Vec r14 = t15*r3 - t6*r4;
+  const Vec r15 = r13*c1 - r10*s1;
+  const Vec r16 = r14*c2 - r11*s2;
   dtau_dq[0] = r15[0];
   dtau_dq[1] = r16[0];
   dtau_dq[2] = r15[1];
@@ -779,36 +780,36 @@ void inverse_dynamics_derivatives(
   r2[0] = Scalar(1);
   r2[1] = Scalar(1);
   // Link 1, outward
-  const Scalar t0 = c1 * p.g;
+  const Scalar t0 = c1*p.g;
   const Scalar t2 = p.m1 + p.m2;
   const Scalar t4 = t2*p.l1;
   // Link 2, outward
   const Scalar t5 = qdd[0] + qdd[1];
-  const Scalar t6 = s1 * p.g - (qd[0] * qd[0]) * p.l1;
+  const Scalar t6 = s1*p.g - (qd[0]*qd[0])*p.l1;
   const Scalar t7 = t0 + p.l1*qdd[0];
   const Scalar t8 = qd[0] + qd[1];
-  const Scalar t9 = (t8 * t8);
+  const Scalar t9 = (t8*t8);
   const Scalar t11 = p.l2*p.m2;
-  const Scalar t12 = t11 * t5;
+  const Scalar t12 = t11*t5;
   // Link 2, inward
-  const Vec r3 = p.l1 * r0;
-  const Scalar t15 = -t9 * t11;
-  const Scalar t16 = -s2 * t11;
-  const Vec r4 = t11 * r2;
-  const Vec r5 = t16 * r3;
-  const Scalar t17 = t8 * Scalar(2);
-  const Vec r6 = r5 * t17;
-  const Vec r7 = c2 * r4;
-  const Vec r8 = -s2 * r4;
-  const Scalar t18 = -Scalar(2) * p.l1 * qd[0];
-  const Vec r9 = r7 + t4 * r0;
-  const Vec r10 = r9 * p.g;
-  const Vec r11 = t7 * r4 + t12 * r3;
-  const Vec r12 = r6 + r8 * t18;
-  const Vec r13 = r8 * p.g;
-  const Vec r14 = t15 * r3 - t6 * r4;
-  const Vec r15 = r13 * c1 - r10 * s1;
-  const Vec r16 = r14 * c2 - r11 * s2;
+  const Vec r3 = p.l1*r0;
+  const Scalar t15 = -t9*t11;
+  const Scalar t16 = -s2*t11;
+  const Vec r4 = t11*r2;
+  const Vec r5 = t16*r3;
+  const Scalar t17 = t8*Scalar(2);
+  const Vec r6 = r5*t17;
+  const Vec r7 = c2*r4;
+  const Vec r8 = -s2*r4;
+  const Scalar t18 = -Scalar(2)*p.l1*qd[0];
+  const Vec r9 = r7 + t4*r0;
+  const Vec r10 = r9*p.g;
+  const Vec r11 = t7*r4 + t12*r3;
+  const Vec r12 = r6 + r8*t18;
+  const Vec r13 = r8*p.g;
+  const Vec r14 = t15*r3 - t6*r4;
+  const Vec r15 = r13*c1 - r10*s1;
+  const Vec r16 = r14*c2 - r11*s2;
   dtau_dq[0] = r15[0];
   dtau_dq[1] = r16[0];
   dtau_dq[2] = r15[1];

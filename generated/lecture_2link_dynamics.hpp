@@ -130,6 +130,7 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
+
 // Lanes<Scalar, W>::type: W values of Scalar, one per output tau_i, for the derivative
 // functions' reverse mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
 // a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
@@ -649,33 +650,33 @@ void inverse_dynamics_derivatives(
   // Link 1, outward
   const Scalar t2 = p.l2*p.m2;
   const Scalar t3 = t2*p.l2;
-  const Scalar t5 = s2 * qd[0];
+  const Scalar t5 = s2*qd[0];
   // Link 2, outward
-  const Scalar t6 = c2 * qd[0];
-  const Scalar t7 = s2 * qdd[0];
+  const Scalar t6 = c2*qd[0];
+  const Scalar t7 = s2*qdd[0];
   // Link 2, inward
-  const Scalar t9 = t5 * (Scalar(2) * qd[1]);
-  const Scalar t12 = p.l1 * qdd[0] * t2 - t9 * t3;
+  const Scalar t9 = t5*(Scalar(2)*qd[1]);
+  const Scalar t12 = p.l1*qdd[0]*t2 - t9*t3;
   const Scalar t13 = -t7*t3;
-  const Vec r2 = t3 * r1;
-  const Vec r3 = s2 * r0;
-  const Vec r4 = c2 * r0;
-  const Vec r5 = -p.l1 * r0;
-  const Vec r6 = -r5 * t2;
-  const Vec r7 = -(r4 * t3 + r6);
-  const Scalar t15 = t5 * Scalar(2);
-  const Scalar t16 = Scalar(2) * qd[1];
-  const Vec r8 = t2 * r1;
-  const Scalar t17 = t5 * p.l1;
-  const Scalar t18 = p.l1 * qd[0];
-  const Vec r9 = -r3 * t3;
-  const Vec r10 = t5 * r2;
-  const Vec r11 = r7 * t16 + (t6 * r2 + r8 * t18);
-  const Vec r12 = t12 * r0 + (r10 * qd[0] + (r6 * qdd[0] + r8 * p.g));
-  const Vec r13 = r11 * s2 + (r10 * c2 + t17 * r8);
-  const Vec r14 = r7 * t15;
-  const Vec r15 = r11 * qd[0] + (r9 * qdd[0] + t13 * r0);
-  const Vec r16 = r15 * c2 - r12 * s2;
+  const Vec r2 = t3*r1;
+  const Vec r3 = s2*r0;
+  const Vec r4 = c2*r0;
+  const Vec r5 = -p.l1*r0;
+  const Vec r6 = -r5*t2;
+  const Vec r7 = -(r4*t3 + r6);
+  const Scalar t15 = t5*Scalar(2);
+  const Scalar t16 = Scalar(2)*qd[1];
+  const Vec r8 = t2*r1;
+  const Scalar t17 = t5*p.l1;
+  const Scalar t18 = p.l1*qd[0];
+  const Vec r9 = -r3*t3;
+  const Vec r10 = t5*r2;
+  const Vec r11 = r7*t16 + (t6*r2 + r8*t18);
+  const Vec r12 = t12*r0 + (r10*qd[0] + (r6*qdd[0] + r8*p.g));
+  const Vec r13 = r11*s2 + (r10*c2 + t17*r8);
+  const Vec r14 = r7*t15;
+  const Vec r15 = r11*qd[0] + (r9*qdd[0] + t13*r0);
+  const Vec r16 = r15*c2 - r12*s2;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r16[0];
   dtau_dq[2] = Scalar(0);
@@ -710,33 +711,33 @@ void inverse_dynamics_derivatives(
   // Link 1, outward
   const Scalar t2 = p.l2*p.m2;
   const Scalar t3 = t2*p.l2;
-  const Scalar t5 = s2 * qd[0];
+  const Scalar t5 = s2*qd[0];
   // Link 2, outward
-  const Scalar t6 = c2 * qd[0];
-  const Scalar t7 = s2 * qdd[0];
+  const Scalar t6 = c2*qd[0];
+  const Scalar t7 = s2*qdd[0];
   // Link 2, inward
-  const Scalar t9 = t5 * (Scalar(2) * qd[1]);
-  const Scalar t12 = p.l1 * qdd[0] * t2 - t9 * t3;
+  const Scalar t9 = t5*(Scalar(2)*qd[1]);
+  const Scalar t12 = p.l1*qdd[0]*t2 - t9*t3;
   const Scalar t13 = -t7*t3;
-  const Vec r2 = t3 * r1;
-  const Vec r3 = s2 * r0;
-  const Vec r4 = c2 * r0;
-  const Vec r5 = -p.l1 * r0;
-  const Vec r6 = -r5 * t2;
-  const Vec r7 = -(r4 * t3 + r6);
-  const Scalar t15 = t5 * Scalar(2);
-  const Scalar t16 = Scalar(2) * qd[1];
-  const Vec r8 = t2 * r1;
-  const Scalar t17 = t5 * p.l1;
-  const Scalar t18 = p.l1 * qd[0];
-  const Vec r9 = -r3 * t3;
-  const Vec r10 = t5 * r2;
-  const Vec r11 = r7 * t16 + (t6 * r2 + r8 * t18);
-  const Vec r12 = t12 * r0 + (r10 * qd[0] + (r6 * qdd[0] + r8 * p.g));
-  const Vec r13 = r11 * s2 + (r10 * c2 + t17 * r8);
-  const Vec r14 = r7 * t15;
-  const Vec r15 = r11 * qd[0] + (r9 * qdd[0] + t13 * r0);
-  const Vec r16 = r15 * c2 - r12 * s2;
+  const Vec r2 = t3*r1;
+  const Vec r3 = s2*r0;
+  const Vec r4 = c2*r0;
+  const Vec r5 = -p.l1*r0;
+  const Vec r6 = -r5*t2;
+  const Vec r7 = -(r4*t3 + r6);
+  const Scalar t15 = t5*Scalar(2);
+  const Scalar t16 = Scalar(2)*qd[1];
+  const Vec r8 = t2*r1;
+  const Scalar t17 = t5*p.l1;
+  const Scalar t18 = p.l1*qd[0];
+  const Vec r9 = -r3*t3;
+  const Vec r10 = t5*r2;
+  const Vec r11 = r7*t16 + (t6*r2 + r8*t18);
+  const Vec r12 = t12*r0 + (r10*qd[0] + (r6*qdd[0] + r8*p.g));
+  const Vec r13 = r11*s2 + (r10*c2 + t17*r8);
+  const Vec r14 = r7*t15;
+  const Vec r15 = r11*qd[0] + (r9*qdd[0] + t13*r0);
+  const Vec r16 = r15*c2 - r12*s2;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r16[0];
   dtau_dq[2] = Scalar(0);

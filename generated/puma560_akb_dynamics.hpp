@@ -129,6 +129,7 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
+
 // Lanes<Scalar, W>::type: W values of Scalar, one per output tau_i, for the derivative
 // functions' reverse mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
 // a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
@@ -3591,264 +3592,246 @@ void inverse_dynamics_derivatives(
   Vec r5{};
   r5[5] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2 * qdd[0];
-  const Scalar t5 = t0 * t1;
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t5 = t0*t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
-  const Scalar t8 = (t1 * t1);
-  const Scalar t9 = c2 * qdd[0];
-  const Scalar t10 = (qd[1] * qd[1]);
-  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
-  const Scalar t12 = t11 * c3 - t7 * s3;
-  const Scalar t13 = t11 * s3 + t7 * c3;
-  const Scalar t14 = t0 * qd[1];
-  const Scalar t15 = t9 - t14 * Scalar(2);
-  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
-  const Scalar t17 = s23 * qd[0];
-  const Scalar t18 = c23 * qd[0];
-  const Scalar t19 = t18 * t2;
-  const Scalar t20 = t19 + s23 * qdd[0];
-  const Scalar t21 = t17 * t2;
-  const Scalar t22 = c23 * qdd[0];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1*t1);
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t17 = s23*qd[0];
+  const Scalar t18 = c23*qd[0];
+  const Scalar t19 = t18*t2;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t21 = t17*t2;
+  const Scalar t22 = c23*qdd[0];
   const Scalar t23 = t22 - t21;
   // Link 4, outward
-  const Scalar t24 = t17 * c4 - s4 * t2;
-  const Scalar t25 = t17 * s4 + c4 * t2;
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t25 = t17*s4 + c4*t2;
   const Scalar t26 = t18 + qd[3];
-  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17 * t18;
+  const Scalar t29 = t17*t18;
   const Scalar t30 = t3 - t29;
-  const Scalar t31 = (t18 * t18);
-  const Scalar t32 = (t2 * t2);
+  const Scalar t31 = (t18*t18);
+  const Scalar t32 = (t2*t2);
   const Scalar t33 = t31 + t32;
-  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
   const Scalar t36 = t23 - t21;
-  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24 * c5 + t26 * s5;
-  const Scalar t39 = t26 * c5 - t24 * s5;
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
   const Scalar t40 = t25 + qd[4];
-  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
-  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
-  const Scalar t43 = (t17 * t17);
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t43 = (t17*t17);
   const Scalar t44 = t43 + t32;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
-  const Scalar t47 = t34 * c4 + t37 * s4;
-  const Scalar t48 = t38 * t39;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t48 = t38*t39;
   const Scalar t49 = t48 - t42;
-  const Scalar t50 = (t38 * t38) + (t40 * t40);
-  const Scalar t51 = t39 * t40;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t51 = t39*t40;
   const Scalar t52 = t41 + t51;
-  const Scalar t53 = t37 * c4 - t34 * s4;
-  const Scalar t54 = t47 * c5 + t46 * s5;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   // Link 5, inward
-  const Scalar t57 =
-      t53 * Scalar(0.09104273078360534) +
-      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
-  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
-                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
-  const Scalar t60 = t49 * c5 + t50 * s5;
-  const Scalar t61 = t50 * c5 - t49 * s5;
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
   // Link 4, inward
-  const Scalar t62 = t58 * s5 + t27;
-  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
-                     t25 * (t26 * Scalar(0.00429965267325087)) +
-                     t62 * Scalar(0.0008061848762345381);
-  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
-  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
-                     t57 * (s5 * Scalar(2.1405333333333334));
-  const Scalar t66 = t52 * s4 + t60 * c4;
-  const Scalar t67 = t52 * c4 - t60 * s4;
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
   // Link 3, inward
-  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
-  const Scalar t69 =
-      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
-  const Scalar t73 = t68 * c3 - t69 * s3;
-  const Scalar t74 = t68 * s3 + t69 * c3;
-  const Scalar t75 =
-      t65 * Scalar(0.06377551020408163) +
-      (t67 * Scalar(0.012428571428571428) +
-       (t16 * Scalar(2.329278273809524) +
-        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
-  const Scalar t76 = t63 * c4 + t16;
-  const Scalar t77 = t64 * s4 +
-                     (t67 * Scalar(0.26516326530612244) +
-                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
-                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
-                     t76 * Scalar(79.10779783163265);
-  const Scalar t78 = t1 * qd[1];
-  const Scalar t79 = (t0 * t0);
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Scalar t79 = (t0*t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
   const Scalar t83 = t10 - t79;
-  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
-                     (t35 * Scalar(0.40263205597517354) -
-                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
-                       t78 * Scalar(0.015362473534819262)) +
-                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
-                       t36 * Scalar(0.011855242163588823))) -
-                     t73 * Scalar(0.13996079574310688);
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r8 = Scalar(0.372123081) * r1;
-  const Vec r9 = Scalar(0.924226165) * r0;
-  const Vec r10 = -s2 * r9;
-  const Vec r11 = -r10 * Scalar(0.02569825536155428);
-  const Vec r12 = c2 * r9;
-  const Vec r13 = r12 * Scalar(0.7469110106831914);
-  const Vec r14 = Scalar(0.0070992) * r1;
-  const Vec r15 = -Scalar(0.004704) * r0;
-  const Vec r16 = r12 * Scalar(0.02569825536155428);
+  const Vec r8 = Scalar(0.372123081)*r1;
+  const Vec r9 = Scalar(0.924226165)*r0;
+  const Vec r10 = -s2*r9;
+  const Vec r11 = -r10*Scalar(0.02569825536155428);
+  const Vec r12 = c2*r9;
+  const Vec r13 = r12*Scalar(0.7469110106831914);
+  const Vec r14 = Scalar(0.0070992)*r1;
+  const Vec r15 = -Scalar(0.004704)*r0;
+  const Vec r16 = r12*Scalar(0.02569825536155428);
   const Vec r17 = -(r13 + r14);
-  const Scalar t89 = t0 * Scalar(2);
-  const Vec r18 = -(r10 * Scalar(0.1582435182410141) + r12 * Scalar(0.015362473534819262));
-  const Vec r19 = -s23 * r15;
-  const Vec r20 = r19 * Scalar(79.10779783163265);
-  const Vec r21 = c23 * r15;
-  const Vec r22 = r8 - r10 * Scalar(0.13996079574310688);
-  const Vec r23 = -r12 * Scalar(0.13996079574310688);
-  const Vec r24 = Scalar(0.372123081) * r2 + r8;
-  const Vec r25 = -r24 * Scalar(0.012640978859357558);
-  const Vec r26 = r24 * Scalar(0.028683086443649003);
-  const Vec r27 = r22 * c3 - r23 * s3;
-  const Vec r28 = r22 * s3 + r23 * c3;
-  const Vec r29 = r12 * Scalar(0.0013455407854634802) + r19 * Scalar(0.26516326530612244) +
-                  r21 * Scalar(0.012428571428571428);
-  const Vec r30 = -(r28 * Scalar(0.003341862043757506) + r24 * Scalar(0.0033519232310129134));
-  const Vec r31 = r21 * Scalar(0.06377551020408163) - Scalar(0.0003) * r3;
-  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
-  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
-  const Vec r32 = r19 * s4 - c4 * r25;
-  const Scalar t92 = t26 * Scalar(0.2763605442176871);
-  const Scalar t93 = t24 * Scalar(0.2763605442176871);
-  const Vec r33 = r20 * c4 - s4 * r24;
-  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
-  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
-  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
-  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
-  const Vec r34 = r33 * Scalar(0.0008061848762345381);
-  const Vec r35 = r27 * Scalar(0.003341862043757506) - r24 * Scalar(0.0001571093086805868);
-  const Vec r36 = r30 * c4 - r29 * s4;
-  const Vec r37 = -(r32 * Scalar(0.051479591836734694) + Scalar(0.00024216) * r4);
-  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
-  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
-  const Vec r38 = r34 * s5 + r31 * c5;
-  const Scalar t100 = t40 * Scalar(1.3333333333333333);
-  const Scalar t101 = t38 * Scalar(1.3333333333333333);
-  const Vec r39 = r33 * t97 + r31 * t91;
-  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
-  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
-  const Vec r40 = Scalar(4e-05) * r5 - r38 * Scalar(0.13333333333333333);
-  const Vec r41 = r39 * t103 + t99 * r37;
-  const Vec r42 = -r37 * Scalar(0.24142715559960357);
-  const Vec r43 = r39 * Scalar(0.09104273078360534);
-  const Vec r44 = r30 * s4 + r29 * c4;
+  const Scalar t89 = t0*Scalar(2);
+  const Vec r18 = -(r10*Scalar(0.1582435182410141) + r12*Scalar(0.015362473534819262));
+  const Vec r19 = -s23*r15;
+  const Vec r20 = r19*Scalar(79.10779783163265);
+  const Vec r21 = c23*r15;
+  const Vec r22 = r8 - r10*Scalar(0.13996079574310688);
+  const Vec r23 = -r12*Scalar(0.13996079574310688);
+  const Vec r24 = Scalar(0.372123081)*r2 + r8;
+  const Vec r25 = -r24*Scalar(0.012640978859357558);
+  const Vec r26 = r24*Scalar(0.028683086443649003);
+  const Vec r27 = r22*c3 - r23*s3;
+  const Vec r28 = r22*s3 + r23*c3;
+  const Vec r29 = r12*Scalar(0.0013455407854634802) + r19*Scalar(0.26516326530612244)
+      + r21*Scalar(0.012428571428571428);
+  const Vec r30 = -(r28*Scalar(0.003341862043757506) + r24*Scalar(0.0033519232310129134));
+  const Vec r31 = r21*Scalar(0.06377551020408163) - Scalar(0.0003)*r3;
+  const Scalar t90 = -t57*Scalar(2.1405333333333334);
+  const Scalar t91 = -s5*Scalar(2.1405333333333334);
+  const Vec r32 = r19*s4 - c4*r25;
+  const Scalar t92 = t26*Scalar(0.2763605442176871);
+  const Scalar t93 = t24*Scalar(0.2763605442176871);
+  const Vec r33 = r20*c4 - s4*r24;
+  const Scalar t94 = t57*Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26*Scalar(0.00429965267325087);
+  const Scalar t96 = -t25*Scalar(0.00429965267325087);
+  const Scalar t97 = c5*Scalar(0.0017256656004092366);
+  const Vec r34 = r33*Scalar(0.0008061848762345381);
+  const Vec r35 = r27*Scalar(0.003341862043757506) - r24*Scalar(0.0001571093086805868);
+  const Vec r36 = r30*c4 - r29*s4;
+  const Vec r37 = -(r32*Scalar(0.051479591836734694) + Scalar(0.00024216)*r4);
+  const Scalar t98 = -t55*Scalar(0.16518004625041294);
+  const Scalar t99 = -t38*Scalar(0.16518004625041294);
+  const Vec r38 = r34*s5 + r31*c5;
+  const Scalar t100 = t40*Scalar(1.3333333333333333);
+  const Scalar t101 = t38*Scalar(1.3333333333333333);
+  const Vec r39 = r33*t97 + r31*t91;
+  const Scalar t102 = -t55*Scalar(0.062289772019434406);
+  const Scalar t103 = -t40*Scalar(0.062289772019434406);
+  const Vec r40 = Scalar(4e-05)*r5 - r38*Scalar(0.13333333333333333);
+  const Vec r41 = r39*t103 + t99*r37;
+  const Vec r42 = -r37*Scalar(0.24142715559960357);
+  const Vec r43 = r39*Scalar(0.09104273078360534);
+  const Vec r44 = r30*s4 + r29*c4;
   const Vec r45 = r44 + r39;
-  const Vec r46 = r36 * s5 + r35 * c5;
-  const Scalar t104 = t38 * Scalar(2);
-  const Scalar t105 = t40 * Scalar(2);
-  const Vec r47 = r36 * c5 - r35 * s5;
+  const Vec r46 = r36*s5 + r35*c5;
+  const Scalar t104 = t38*Scalar(2);
+  const Scalar t105 = t40*Scalar(2);
+  const Vec r47 = r36*c5 - r35*s5;
   const Vec r48 = r47 + r37;
-  const Vec r49 = r42 * c5;
-  const Vec r50 = r42 * s5;
-  const Vec r51 = -(r50 + r27 * Scalar(0.029444357416787054));
-  const Vec r52 = r50 * Scalar(21.334975369458128) + r27;
+  const Vec r49 = r42*c5;
+  const Vec r50 = r42*s5;
+  const Vec r51 = -(r50 + r27*Scalar(0.029444357416787054));
+  const Vec r52 = r50*Scalar(21.334975369458128) + r27;
   const Vec r53 = r52 - r26;
-  const Scalar t106 = t17 * Scalar(2);
-  const Vec r54 = -(r47 + r37 * Scalar(2.6518004625041294));
-  const Vec r55 = r44 + r39 * Scalar(0.3771022798056559);
-  const Vec r56 = r45 * t39 + (r38 * t101 + t102 * r39) + r46 * t105;
-  const Vec r57 = r45 * t40 + r41 + r55 * qd[4] + r48 * t38;
-  const Vec r58 = r46 * t104 + (r38 * t100 + t98 * r37 - r40 * qd[4]) + r48 * t39;
-  const Vec r59 = r43 * c4 + r49 * s4;
-  const Vec r60 = -(r59 + (r12 * Scalar(0.011855242163588823) + r19 * Scalar(2.2690558035714288)));
-  const Vec r61 = r59 * Scalar(21.334975369458128) +
-                  (r12 * Scalar(0.40263205597517354) + r21 * Scalar(2.2690558035714288));
-  const Vec r62 = r49 * c4 - r43 * s4;
-  const Vec r63 = r62 + r28 * Scalar(0.029444357416787054);
+  const Scalar t106 = t17*Scalar(2);
+  const Vec r54 = -(r47 + r37*Scalar(2.6518004625041294));
+  const Vec r55 = r44 + r39*Scalar(0.3771022798056559);
+  const Vec r56 = r45*t39 + (r38*t101 + t102*r39) + r46*t105;
+  const Vec r57 = r45*t40 + r41 + r55*qd[4] + r48*t38;
+  const Vec r58 = r46*t104 + (r38*t100 + t98*r37 - r40*qd[4]) + r48*t39;
+  const Vec r59 = r43*c4 + r49*s4;
+  const Vec r60 = -(r59 + (r12*Scalar(0.011855242163588823) + r19*Scalar(2.2690558035714288)));
+  const Vec r61 = r59*Scalar(21.334975369458128)
+      + (r12*Scalar(0.40263205597517354) + r21*Scalar(2.2690558035714288));
+  const Vec r62 = r49*c4 - r43*s4;
+  const Vec r63 = r62 + r28*Scalar(0.029444357416787054);
   const Vec r64 = r52 + r19 + r63;
-  const Scalar t107 = t2 * Scalar(2);
+  const Scalar t107 = t2*Scalar(2);
   const Vec r65 = r63 + (r26 - r19);
-  const Scalar t108 = t18 * Scalar(2);
-  const Vec r66 = r62 * Scalar(21.334975369458128) + (r28 + r21);
-  const Vec r67 = r51 - r24 * Scalar(0.805042845487996) - r66;
-  const Vec r68 = r40 * c5 - r31 * Scalar(5.333333333333333) + r55 * s5;
-  const Vec r69 = r34 - r40 * s5 + r55 * c5;
-  const Vec r70 = r57 * c5 + (r33 * t96 + t93 * r32) + r58 * s5;
-  const Vec r71 = r56 + (r33 * t95 - r31 * t24) - r69 * qd[3];
-  const Vec r72 = r54 * qd[3] + (r32 * t92 - r31 * t25) - r57 * s5 + r58 * c5;
+  const Scalar t108 = t18*Scalar(2);
+  const Vec r66 = r62*Scalar(21.334975369458128) + (r28 + r21);
+  const Vec r67 = r51 - r24*Scalar(0.805042845487996) - r66;
+  const Vec r68 = r40*c5 - r31*Scalar(5.333333333333333) + r55*s5;
+  const Vec r69 = r34 - r40*s5 + r55*c5;
+  const Vec r70 = r57*c5 + (r33*t96 + t93*r32) + r58*s5;
+  const Vec r71 = r56 + (r33*t95 - r31*t24) - r69*qd[3];
+  const Vec r72 = r54*qd[3] + (r32*t92 - r31*t25) - r57*s5 + r58*c5;
   const Vec r73 = r68 + r60;
   const Vec r74 = r73 + r25;
-  const Vec r75 = r21 * Scalar(2.8763233418367347) - r60 - r73;
-  const Vec r76 = r54 * s4 + (r61 + r19 * Scalar(63.68516666666667)) + r69 * c4;
-  const Vec r77 = r76 + (r61 + r19 * Scalar(66.5614900085034));
-  const Vec r78 = r70 + (r67 * t17 + r65 * t108) + r77 * t2;
-  const Vec r79 = r72 * c4 + (r71 * s4 + (r75 * t2 + (r67 * t18 + r53 * t106)));
-  const Vec r80 = r59 * Scalar(21.27093596059113) + (r20 + r21 * Scalar(2.329278273809524));
-  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
-  const Vec r81 = r80 + r10 * Scalar(0.007681236767409631);
-  const Vec r82 = -(r81 * Scalar(2) + r12 * Scalar(3.624627099796509));
-  const Vec r83 = r50 * Scalar(21.27093596059113) - r24 * Scalar(0.029444357416787054);
-  const Vec r84 = -(r62 * Scalar(21.27093596059113) + r24);
-  const Vec r85 = r84 * c3 + r83 * s3;
+  const Vec r75 = r21*Scalar(2.8763233418367347) - r60 - r73;
+  const Vec r76 = r54*s4 + (r61 + r19*Scalar(63.68516666666667)) + r69*c4;
+  const Vec r77 = r76 + (r61 + r19*Scalar(66.5614900085034));
+  const Vec r78 = r70 + (r67*t17 + r65*t108) + r77*t2;
+  const Vec r79 = r72*c4 + (r71*s4 + (r75*t2 + (r67*t18 + r53*t106)));
+  const Vec r80 = r59*Scalar(21.27093596059113) + (r20 + r21*Scalar(2.329278273809524));
+  const Scalar t109 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r81 = r80 + r10*Scalar(0.007681236767409631);
+  const Vec r82 = -(r81*Scalar(2) + r12*Scalar(3.624627099796509));
+  const Vec r83 = r50*Scalar(21.27093596059113) - r24*Scalar(0.029444357416787054);
+  const Vec r84 = -(r62*Scalar(21.27093596059113) + r24);
+  const Vec r85 = r84*c3 + r83*s3;
   const Vec r86 = r85 + (r13 - r11);
-  const Scalar t110 = Scalar(2) * qd[1];
-  const Vec r87 = r85 * Scalar(0.3476146364057434) + (r81 + Scalar(0.023751) * r1);
+  const Scalar t110 = Scalar(2)*qd[1];
+  const Vec r87 = r85*Scalar(0.3476146364057434) + (r81 + Scalar(0.023751)*r1);
   const Vec r88 = r85 + (r11 + r14);
-  const Scalar t111 = t1 * Scalar(2);
-  const Vec r89 = r83 * c3 - r84 * s3;
-  const Vec r90 = r89 - r10 * Scalar(0.7469110106831914);
-  const Vec r91 = r90 + (Scalar(1.601861202) * r1 - r16);
-  const Vec r92 = r89 * Scalar(0.3476146364057434) +
-                  (r10 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
-                   r12 * Scalar(0.007681236767409631));
-  const Vec r93 = r71 * c4 + (r75 * t17 + r64 * t107) + r77 * t18 - r72 * s4;
-  const Vec r94 = r88 * t111 + r18 * qd[1] + r91 * t0;
-  const Vec r95 = r82 * qd[1] + r17 * t89 + r91 * t1;
-  const Vec r96 = r94 * qd[0] +
-                  (r87 * qdd[0] - (r89 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
-                  t84 * r9;
-  const Vec r97 = r78 * qd[0] + (t75 * r15 + r74 * qdd[0]);
-  const Vec r98 = r84 * t11 + r83 * t7 + t69 * r22 + t68 * r23;
-  const Vec r99 = r71 * t2 +
-                  (r54 * t3 + (t34 * r49 + r43 * t37 + t52 * r29 + t60 * r30) + r69 * t20) +
-                  t63 * r20 - t64 * r25 + r72 * t17;
-  const Vec r100 = r36 * t49 + r35 * t50 + r40 * t28 + t58 * r31 + (r55 * t27 + t47 * r42) +
-                   t94 * r33 + r57 * t26 + r58 * t24;
-  const Vec r101 = r78 * c23 + r79 * s23 + (r94 * c2 + r80 * t109 + r95 * s2);
-  const Vec r102 = r93 + (r82 * t0 + r18 * t1 + r86 * t110);
-  const Vec r103 = r70 + (r54 * t24 - r69 * t25);
-  const Vec r104 = r56 + (r55 * t39 - r40 * t38);
-  const Vec r105 = r95 * qd[0] +
-                   (r92 * qdd[0] + (r85 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
-                   t86 * r9;
-  const Vec r106 = r79 * qd[0] + r76 * qdd[0] - t77 * r15;
-  const Vec r107 = r83 * t11 - r84 * t7 - t69 * r23 + t68 * r22;
-  const Vec r108 = r71 * t17 +
-                   (r54 * t20 + (r49 * t37 - t34 * r43 + t52 * r30 - t60 * r29) - r69 * t3) -
-                   t63 * r24 + t64 * r19 - r72 * t2;
-  const Vec r109 =
-      r58 * t26 - r57 * t24 +
-      (t90 * r31 + (r36 * t50 - r40 * t27 + (t46 * r42 - r35 * t49) + (r55 * t28 + t58 * r34)));
-  const Vec r110 = r106 * c23 - r97 * s23;
-  const Vec r111 = r110 + (r105 * c2 - r96 * s2);
-  const Vec r112 = r110 + (r107 * c3 - r98 * s3);
-  const Vec r113 = r108 * c4 - r99 * s4;
-  const Vec r114 = r109 * c5 - r100 * s5;
+  const Scalar t111 = t1*Scalar(2);
+  const Vec r89 = r83*c3 - r84*s3;
+  const Vec r90 = r89 - r10*Scalar(0.7469110106831914);
+  const Vec r91 = r90 + (Scalar(1.601861202)*r1 - r16);
+  const Vec r92 = r89*Scalar(0.3476146364057434)
+      + (r10*Scalar(1.7331917907777477) + Scalar(0.690314699)*r1 - r12*Scalar(0.007681236767409631));
+  const Vec r93 = r71*c4 + (r75*t17 + r64*t107) + r77*t18 - r72*s4;
+  const Vec r94 = r88*t111 + r18*qd[1] + r91*t0;
+  const Vec r95 = r82*qd[1] + r17*t89 + r91*t1;
+  const Vec r96 = r94*qd[0] + (r87*qdd[0] - (r89*Scalar(22.71885132005558) + Scalar(37.2347379)*r1))
+      + t84*r9;
+  const Vec r97 = r78*qd[0] + (t75*r15 + r74*qdd[0]);
+  const Vec r98 = r84*t11 + r83*t7 + t69*r22 + t68*r23;
+  const Vec r99 = r71*t2 + (r54*t3 + (t34*r49 + r43*t37 + t52*r29 + t60*r30) + r69*t20) + t63*r20
+      - t64*r25 + r72*t17;
+  const Vec r100 = r36*t49 + r35*t50 + r40*t28 + t58*r31 + (r55*t27 + t47*r42) + t94*r33 + r57*t26
+      + r58*t24;
+  const Vec r101 = r78*c23 + r79*s23 + (r94*c2 + r80*t109 + r95*s2);
+  const Vec r102 = r93 + (r82*t0 + r18*t1 + r86*t110);
+  const Vec r103 = r70 + (r54*t24 - r69*t25);
+  const Vec r104 = r56 + (r55*t39 - r40*t38);
+  const Vec r105 = r95*qd[0] + (r92*qdd[0] + (r85*Scalar(22.71885132005558) + Scalar(1.024164)*r1))
+      - t86*r9;
+  const Vec r106 = r79*qd[0] + r76*qdd[0] - t77*r15;
+  const Vec r107 = r83*t11 - r84*t7 - t69*r23 + t68*r22;
+  const Vec r108 = r71*t17 + (r54*t20 + (r49*t37 - t34*r43 + t52*r30 - t60*r29) - r69*t3) - t63*r24
+      + t64*r19 - r72*t2;
+  const Vec r109 = r58*t26 - r57*t24
+      + (t90*r31 + (r36*t50 - r40*t27 + (t46*r42 - r35*t49) + (r55*t28 + t58*r34)));
+  const Vec r110 = r106*c23 - r97*s23;
+  const Vec r111 = r110 + (r105*c2 - r96*s2);
+  const Vec r112 = r110 + (r107*c3 - r98*s3);
+  const Vec r113 = r108*c4 - r99*s4;
+  const Vec r114 = r109*c5 - r100*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r111[0];
   dtau_dq[2] = r112[0];
@@ -3921,7 +3904,7 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r103[5];
   dtau_dqd[34] = r104[5];
   dtau_dqd[35] = r41[5];
-#elif defined(__AVX__)
+  #elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
@@ -3932,324 +3915,305 @@ void inverse_dynamics_derivatives(
   Vec r3{};
   r3[3] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2 * qdd[0];
-  const Scalar t5 = t0 * t1;
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t5 = t0*t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
-  const Scalar t8 = (t1 * t1);
-  const Scalar t9 = c2 * qdd[0];
-  const Scalar t10 = (qd[1] * qd[1]);
-  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
-  const Scalar t12 = t11 * c3 - t7 * s3;
-  const Scalar t13 = t11 * s3 + t7 * c3;
-  const Scalar t14 = t0 * qd[1];
-  const Scalar t15 = t9 - t14 * Scalar(2);
-  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
-  const Scalar t17 = s23 * qd[0];
-  const Scalar t18 = c23 * qd[0];
-  const Scalar t19 = t18 * t2;
-  const Scalar t20 = t19 + s23 * qdd[0];
-  const Scalar t21 = t17 * t2;
-  const Scalar t22 = c23 * qdd[0];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1*t1);
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t17 = s23*qd[0];
+  const Scalar t18 = c23*qd[0];
+  const Scalar t19 = t18*t2;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t21 = t17*t2;
+  const Scalar t22 = c23*qdd[0];
   const Scalar t23 = t22 - t21;
   // Link 4, outward
-  const Scalar t24 = t17 * c4 - s4 * t2;
-  const Scalar t25 = t17 * s4 + c4 * t2;
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t25 = t17*s4 + c4*t2;
   const Scalar t26 = t18 + qd[3];
-  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17 * t18;
+  const Scalar t29 = t17*t18;
   const Scalar t30 = t3 - t29;
-  const Scalar t31 = (t18 * t18);
-  const Scalar t32 = (t2 * t2);
+  const Scalar t31 = (t18*t18);
+  const Scalar t32 = (t2*t2);
   const Scalar t33 = t31 + t32;
-  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
   const Scalar t36 = t23 - t21;
-  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24 * c5 + t26 * s5;
-  const Scalar t39 = t26 * c5 - t24 * s5;
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
   const Scalar t40 = t25 + qd[4];
-  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
-  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
-  const Scalar t43 = (t17 * t17);
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t43 = (t17*t17);
   const Scalar t44 = t43 + t32;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
-  const Scalar t47 = t34 * c4 + t37 * s4;
-  const Scalar t48 = t38 * t39;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t48 = t38*t39;
   const Scalar t49 = t48 - t42;
-  const Scalar t50 = (t38 * t38) + (t40 * t40);
-  const Scalar t51 = t39 * t40;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t51 = t39*t40;
   const Scalar t52 = t41 + t51;
-  const Scalar t53 = t37 * c4 - t34 * s4;
-  const Scalar t54 = t47 * c5 + t46 * s5;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   // Link 5, inward
-  const Scalar t57 =
-      t53 * Scalar(0.09104273078360534) +
-      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
-  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
-                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
-  const Scalar t60 = t49 * c5 + t50 * s5;
-  const Scalar t61 = t50 * c5 - t49 * s5;
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
   // Link 4, inward
-  const Scalar t62 = t58 * s5 + t27;
-  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
-                     t25 * (t26 * Scalar(0.00429965267325087)) +
-                     t62 * Scalar(0.0008061848762345381);
-  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
-  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
-                     t57 * (s5 * Scalar(2.1405333333333334));
-  const Scalar t66 = t52 * s4 + t60 * c4;
-  const Scalar t67 = t52 * c4 - t60 * s4;
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
   // Link 3, inward
-  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
-  const Scalar t69 =
-      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
-  const Scalar t73 = t68 * c3 - t69 * s3;
-  const Scalar t74 = t68 * s3 + t69 * c3;
-  const Scalar t75 =
-      t65 * Scalar(0.06377551020408163) +
-      (t67 * Scalar(0.012428571428571428) +
-       (t16 * Scalar(2.329278273809524) +
-        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
-  const Scalar t76 = t63 * c4 + t16;
-  const Scalar t77 = t64 * s4 +
-                     (t67 * Scalar(0.26516326530612244) +
-                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
-                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
-                     t76 * Scalar(79.10779783163265);
-  const Scalar t78 = t1 * qd[1];
-  const Scalar t79 = (t0 * t0);
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Scalar t79 = (t0*t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
   const Scalar t83 = t10 - t79;
-  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
-                     (t35 * Scalar(0.40263205597517354) -
-                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
-                       t78 * Scalar(0.015362473534819262)) +
-                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
-                       t36 * Scalar(0.011855242163588823))) -
-                     t73 * Scalar(0.13996079574310688);
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r4 = Scalar(0.372123081) * r1;
-  const Vec r5 = Scalar(0.924226165) * r0;
-  const Vec r6 = -s2 * r5;
-  const Vec r7 = -r6 * Scalar(0.02569825536155428);
-  const Vec r8 = c2 * r5;
-  const Vec r9 = r8 * Scalar(0.7469110106831914);
-  const Vec r10 = Scalar(0.0070992) * r1;
-  const Vec r11 = -Scalar(0.004704) * r0;
-  const Vec r12 = r8 * Scalar(0.02569825536155428);
+  const Vec r4 = Scalar(0.372123081)*r1;
+  const Vec r5 = Scalar(0.924226165)*r0;
+  const Vec r6 = -s2*r5;
+  const Vec r7 = -r6*Scalar(0.02569825536155428);
+  const Vec r8 = c2*r5;
+  const Vec r9 = r8*Scalar(0.7469110106831914);
+  const Vec r10 = Scalar(0.0070992)*r1;
+  const Vec r11 = -Scalar(0.004704)*r0;
+  const Vec r12 = r8*Scalar(0.02569825536155428);
   const Vec r13 = -(r9 + r10);
-  const Scalar t89 = t0 * Scalar(2);
-  const Vec r14 = -(r6 * Scalar(0.1582435182410141) + r8 * Scalar(0.015362473534819262));
-  const Vec r15 = -s23 * r11;
-  const Vec r16 = r15 * Scalar(79.10779783163265);
-  const Vec r17 = c23 * r11;
-  const Vec r18 = r4 - r6 * Scalar(0.13996079574310688);
-  const Vec r19 = -r8 * Scalar(0.13996079574310688);
-  const Vec r20 = Scalar(0.372123081) * r2 + r4;
-  const Vec r21 = -r20 * Scalar(0.012640978859357558);
-  const Vec r22 = r20 * Scalar(0.028683086443649003);
-  const Vec r23 = r18 * c3 - r19 * s3;
-  const Vec r24 = r18 * s3 + r19 * c3;
-  const Vec r25 = r15 * Scalar(0.26516326530612244) + r17 * Scalar(0.012428571428571428) +
-                  r8 * Scalar(0.0013455407854634802);
-  const Vec r26 = -(r24 * Scalar(0.003341862043757506) + r20 * Scalar(0.0033519232310129134));
-  const Vec r27 = r17 * Scalar(0.06377551020408163) - Scalar(0.0003) * r3;
-  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
-  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
-  const Vec r28 = r15 * s4 - c4 * r21;
-  const Scalar t92 = t26 * Scalar(0.2763605442176871);
-  const Scalar t93 = t24 * Scalar(0.2763605442176871);
-  const Vec r29 = r16 * c4 - s4 * r20;
-  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
-  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
-  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
-  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
-  const Vec r30 = r29 * Scalar(0.0008061848762345381);
-  const Vec r31 = r23 * Scalar(0.003341862043757506) - r20 * Scalar(0.0001571093086805868);
-  const Vec r32 = r26 * c4 - r25 * s4;
-  const Vec r33 = -r28 * Scalar(0.051479591836734694);
-  const Vec r34 = -Scalar(0.00024216) * r0;
-  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
-  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
-  const Vec r35 = r30 * s5 + r27 * c5;
-  const Scalar t100 = t40 * Scalar(1.3333333333333333);
-  const Scalar t101 = t38 * Scalar(1.3333333333333333);
-  const Vec r36 = r29 * t97 + r27 * t91;
-  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
-  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
-  const Vec r37 = -r35 * Scalar(0.13333333333333333);
-  const Vec r38 = Scalar(4e-05) * r1;
-  const Vec r39 = r36 * t103 + t99 * r33;
-  const Vec r40 = t99 * r34;
-  const Vec r41 = -r33 * Scalar(0.24142715559960357);
-  const Vec r42 = -r34 * Scalar(0.24142715559960357);
-  const Vec r43 = r36 * Scalar(0.09104273078360534);
-  const Vec r44 = r26 * s4 + r25 * c4;
+  const Scalar t89 = t0*Scalar(2);
+  const Vec r14 = -(r6*Scalar(0.1582435182410141) + r8*Scalar(0.015362473534819262));
+  const Vec r15 = -s23*r11;
+  const Vec r16 = r15*Scalar(79.10779783163265);
+  const Vec r17 = c23*r11;
+  const Vec r18 = r4 - r6*Scalar(0.13996079574310688);
+  const Vec r19 = -r8*Scalar(0.13996079574310688);
+  const Vec r20 = Scalar(0.372123081)*r2 + r4;
+  const Vec r21 = -r20*Scalar(0.012640978859357558);
+  const Vec r22 = r20*Scalar(0.028683086443649003);
+  const Vec r23 = r18*c3 - r19*s3;
+  const Vec r24 = r18*s3 + r19*c3;
+  const Vec r25 = r15*Scalar(0.26516326530612244) + r17*Scalar(0.012428571428571428)
+      + r8*Scalar(0.0013455407854634802);
+  const Vec r26 = -(r24*Scalar(0.003341862043757506) + r20*Scalar(0.0033519232310129134));
+  const Vec r27 = r17*Scalar(0.06377551020408163) - Scalar(0.0003)*r3;
+  const Scalar t90 = -t57*Scalar(2.1405333333333334);
+  const Scalar t91 = -s5*Scalar(2.1405333333333334);
+  const Vec r28 = r15*s4 - c4*r21;
+  const Scalar t92 = t26*Scalar(0.2763605442176871);
+  const Scalar t93 = t24*Scalar(0.2763605442176871);
+  const Vec r29 = r16*c4 - s4*r20;
+  const Scalar t94 = t57*Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26*Scalar(0.00429965267325087);
+  const Scalar t96 = -t25*Scalar(0.00429965267325087);
+  const Scalar t97 = c5*Scalar(0.0017256656004092366);
+  const Vec r30 = r29*Scalar(0.0008061848762345381);
+  const Vec r31 = r23*Scalar(0.003341862043757506) - r20*Scalar(0.0001571093086805868);
+  const Vec r32 = r26*c4 - r25*s4;
+  const Vec r33 = -r28*Scalar(0.051479591836734694);
+  const Vec r34 = -Scalar(0.00024216)*r0;
+  const Scalar t98 = -t55*Scalar(0.16518004625041294);
+  const Scalar t99 = -t38*Scalar(0.16518004625041294);
+  const Vec r35 = r30*s5 + r27*c5;
+  const Scalar t100 = t40*Scalar(1.3333333333333333);
+  const Scalar t101 = t38*Scalar(1.3333333333333333);
+  const Vec r36 = r29*t97 + r27*t91;
+  const Scalar t102 = -t55*Scalar(0.062289772019434406);
+  const Scalar t103 = -t40*Scalar(0.062289772019434406);
+  const Vec r37 = -r35*Scalar(0.13333333333333333);
+  const Vec r38 = Scalar(4e-05)*r1;
+  const Vec r39 = r36*t103 + t99*r33;
+  const Vec r40 = t99*r34;
+  const Vec r41 = -r33*Scalar(0.24142715559960357);
+  const Vec r42 = -r34*Scalar(0.24142715559960357);
+  const Vec r43 = r36*Scalar(0.09104273078360534);
+  const Vec r44 = r26*s4 + r25*c4;
   const Vec r45 = r44 + r36;
-  const Vec r46 = r32 * s5 + r31 * c5;
-  const Scalar t104 = t38 * Scalar(2);
-  const Scalar t105 = t40 * Scalar(2);
-  const Vec r47 = r32 * c5 - r31 * s5;
+  const Vec r46 = r32*s5 + r31*c5;
+  const Scalar t104 = t38*Scalar(2);
+  const Scalar t105 = t40*Scalar(2);
+  const Vec r47 = r32*c5 - r31*s5;
   const Vec r48 = r47 + r33;
-  const Vec r49 = r41 * c5;
-  const Vec r50 = c5 * r42;
-  const Vec r51 = r41 * s5;
-  const Vec r52 = s5 * r42;
-  const Vec r53 = -(r23 * Scalar(0.029444357416787054) + r51);
+  const Vec r49 = r41*c5;
+  const Vec r50 = c5*r42;
+  const Vec r51 = r41*s5;
+  const Vec r52 = s5*r42;
+  const Vec r53 = -(r23*Scalar(0.029444357416787054) + r51);
   const Vec r54 = -r52;
-  const Vec r55 = r51 * Scalar(21.334975369458128) + r23;
-  const Vec r56 = r52 * Scalar(21.334975369458128);
+  const Vec r55 = r51*Scalar(21.334975369458128) + r23;
+  const Vec r56 = r52*Scalar(21.334975369458128);
   const Vec r57 = r55 - r22;
-  const Scalar t106 = t17 * Scalar(2);
-  const Vec r58 = -(r47 + r33 * Scalar(2.6518004625041294));
-  const Vec r59 = -r34 * Scalar(2.6518004625041294);
-  const Vec r60 = r44 + r36 * Scalar(0.3771022798056559);
-  const Vec r61 = r45 * t39 + (r35 * t101 + t102 * r36) + r46 * t105;
-  const Vec r62 = r45 * t40 + r39 + r60 * qd[4] + r48 * t38;
-  const Vec r63 = r40 + t38 * r34;
-  const Vec r64 = r46 * t104 + (r35 * t100 + t98 * r33 - r37 * qd[4]) + r48 * t39;
-  const Vec r65 = t98 * r34 + (t39 * r34 - r38 * qd[4]);
-  const Vec r66 = r43 * c4 + r49 * s4;
-  const Vec r67 = r50 * s4;
-  const Vec r68 = -(r66 + (r15 * Scalar(2.2690558035714288) + r8 * Scalar(0.011855242163588823)));
+  const Scalar t106 = t17*Scalar(2);
+  const Vec r58 = -(r47 + r33*Scalar(2.6518004625041294));
+  const Vec r59 = -r34*Scalar(2.6518004625041294);
+  const Vec r60 = r44 + r36*Scalar(0.3771022798056559);
+  const Vec r61 = r45*t39 + (r35*t101 + t102*r36) + r46*t105;
+  const Vec r62 = r45*t40 + r39 + r60*qd[4] + r48*t38;
+  const Vec r63 = r40 + t38*r34;
+  const Vec r64 = r46*t104 + (r35*t100 + t98*r33 - r37*qd[4]) + r48*t39;
+  const Vec r65 = t98*r34 + (t39*r34 - r38*qd[4]);
+  const Vec r66 = r43*c4 + r49*s4;
+  const Vec r67 = r50*s4;
+  const Vec r68 = -(r66 + (r15*Scalar(2.2690558035714288) + r8*Scalar(0.011855242163588823)));
   const Vec r69 = -r67;
-  const Vec r70 = r66 * Scalar(21.334975369458128) +
-                  (r17 * Scalar(2.2690558035714288) + r8 * Scalar(0.40263205597517354));
-  const Vec r71 = r67 * Scalar(21.334975369458128);
-  const Vec r72 = r49 * c4 - r43 * s4;
-  const Vec r73 = r50 * c4;
-  const Vec r74 = r72 + r24 * Scalar(0.029444357416787054);
+  const Vec r70 = r66*Scalar(21.334975369458128)
+      + (r17*Scalar(2.2690558035714288) + r8*Scalar(0.40263205597517354));
+  const Vec r71 = r67*Scalar(21.334975369458128);
+  const Vec r72 = r49*c4 - r43*s4;
+  const Vec r73 = r50*c4;
+  const Vec r74 = r72 + r24*Scalar(0.029444357416787054);
   const Vec r75 = r74 + (r55 + r15);
   const Vec r76 = r56 + r73;
-  const Scalar t107 = t2 * Scalar(2);
+  const Scalar t107 = t2*Scalar(2);
   const Vec r77 = r74 + (r22 - r15);
-  const Scalar t108 = t18 * Scalar(2);
-  const Vec r78 = r72 * Scalar(21.334975369458128) + (r24 + r17);
-  const Vec r79 = r73 * Scalar(21.334975369458128);
-  const Vec r80 = r53 - r20 * Scalar(0.805042845487996) - r78;
+  const Scalar t108 = t18*Scalar(2);
+  const Vec r78 = r72*Scalar(21.334975369458128) + (r24 + r17);
+  const Vec r79 = r73*Scalar(21.334975369458128);
+  const Vec r80 = r53 - r20*Scalar(0.805042845487996) - r78;
   const Vec r81 = r54 - r79;
-  const Vec r82 = r60 * s5 + (r37 * c5 - r27 * Scalar(5.333333333333333));
-  const Vec r83 = c5 * r38;
-  const Vec r84 = r60 * c5 + (r30 - r37 * s5);
-  const Vec r85 = -s5 * r38;
-  const Vec r86 = r62 * c5 + (r29 * t96 + t93 * r28) + r64 * s5;
-  const Vec r87 = r65 * s5 + r63 * c5;
-  const Vec r88 = r61 + (r29 * t95 - r27 * t24) - r84 * qd[3];
-  const Vec r89 = -r85 * qd[3];
-  const Vec r90 = r58 * qd[3] + (r28 * t92 - r27 * t25) - r62 * s5 + r64 * c5;
-  const Vec r91 = r59 * qd[3] - r63 * s5 + r65 * c5;
+  const Vec r82 = r60*s5 + (r37*c5 - r27*Scalar(5.333333333333333));
+  const Vec r83 = c5*r38;
+  const Vec r84 = r60*c5 + (r30 - r37*s5);
+  const Vec r85 = -s5*r38;
+  const Vec r86 = r62*c5 + (r29*t96 + t93*r28) + r64*s5;
+  const Vec r87 = r65*s5 + r63*c5;
+  const Vec r88 = r61 + (r29*t95 - r27*t24) - r84*qd[3];
+  const Vec r89 = -r85*qd[3];
+  const Vec r90 = r58*qd[3] + (r28*t92 - r27*t25) - r62*s5 + r64*c5;
+  const Vec r91 = r59*qd[3] - r63*s5 + r65*c5;
   const Vec r92 = r82 + r68;
   const Vec r93 = r69 + r83;
   const Vec r94 = r92 + r21;
-  const Vec r95 = r17 * Scalar(2.8763233418367347) - r68 - r92;
+  const Vec r95 = r17*Scalar(2.8763233418367347) - r68 - r92;
   const Vec r96 = -(r93 + r69);
-  const Vec r97 = r58 * s4 + (r70 + r15 * Scalar(63.68516666666667)) + r84 * c4;
-  const Vec r98 = r71 + (r85 * c4 + s4 * r59);
-  const Vec r99 = r97 + (r70 + r15 * Scalar(66.5614900085034));
+  const Vec r97 = r58*s4 + (r70 + r15*Scalar(63.68516666666667)) + r84*c4;
+  const Vec r98 = r71 + (r85*c4 + s4*r59);
+  const Vec r99 = r97 + (r70 + r15*Scalar(66.5614900085034));
   const Vec r100 = r98 + r71;
-  const Vec r101 = r86 + (r80 * t17 + r77 * t108) + r99 * t2;
-  const Vec r102 = r87 + (r100 * t2 + (r81 * t17 + r73 * t108));
-  const Vec r103 = r90 * c4 + (r88 * s4 + (r95 * t2 + (r80 * t18 + r57 * t106)));
-  const Vec r104 = r91 * c4 + (r81 * t18 + (r56 * t106 + r89 * s4) + r96 * t2);
-  const Vec r105 = r66 * Scalar(21.27093596059113) + (r16 + r17 * Scalar(2.329278273809524));
-  const Vec r106 = r67 * Scalar(21.27093596059113);
-  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
-  const Vec r107 = r105 + r6 * Scalar(0.007681236767409631);
-  const Vec r108 = -(r107 * Scalar(2) + r8 * Scalar(3.624627099796509));
-  const Vec r109 = -r106 * Scalar(2);
-  const Vec r110 = r51 * Scalar(21.27093596059113) - r20 * Scalar(0.029444357416787054);
-  const Vec r111 = r52 * Scalar(21.27093596059113);
-  const Vec r112 = -(r72 * Scalar(21.27093596059113) + r20);
-  const Vec r113 = -r73 * Scalar(21.27093596059113);
-  const Vec r114 = r112 * c3 + r110 * s3;
-  const Vec r115 = r113 * c3 + r111 * s3;
+  const Vec r101 = r86 + (r80*t17 + r77*t108) + r99*t2;
+  const Vec r102 = r87 + (r100*t2 + (r81*t17 + r73*t108));
+  const Vec r103 = r90*c4 + (r88*s4 + (r95*t2 + (r80*t18 + r57*t106)));
+  const Vec r104 = r91*c4 + (r81*t18 + (r56*t106 + r89*s4) + r96*t2);
+  const Vec r105 = r66*Scalar(21.27093596059113) + (r16 + r17*Scalar(2.329278273809524));
+  const Vec r106 = r67*Scalar(21.27093596059113);
+  const Scalar t109 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r107 = r105 + r6*Scalar(0.007681236767409631);
+  const Vec r108 = -(r107*Scalar(2) + r8*Scalar(3.624627099796509));
+  const Vec r109 = -r106*Scalar(2);
+  const Vec r110 = r51*Scalar(21.27093596059113) - r20*Scalar(0.029444357416787054);
+  const Vec r111 = r52*Scalar(21.27093596059113);
+  const Vec r112 = -(r72*Scalar(21.27093596059113) + r20);
+  const Vec r113 = -r73*Scalar(21.27093596059113);
+  const Vec r114 = r112*c3 + r110*s3;
+  const Vec r115 = r113*c3 + r111*s3;
   const Vec r116 = r114 + (r9 - r7);
-  const Scalar t110 = Scalar(2) * qd[1];
-  const Vec r117 = r114 * Scalar(0.3476146364057434) + (r107 + Scalar(0.023751) * r1);
-  const Vec r118 = r115 * Scalar(0.3476146364057434) + r106;
+  const Scalar t110 = Scalar(2)*qd[1];
+  const Vec r117 = r114*Scalar(0.3476146364057434) + (r107 + Scalar(0.023751)*r1);
+  const Vec r118 = r115*Scalar(0.3476146364057434) + r106;
   const Vec r119 = r114 + (r7 + r10);
-  const Scalar t111 = t1 * Scalar(2);
-  const Vec r120 = r110 * c3 - r112 * s3;
-  const Vec r121 = r111 * c3 - r113 * s3;
-  const Vec r122 = r120 - r6 * Scalar(0.7469110106831914);
-  const Vec r123 = r122 + (Scalar(1.601861202) * r1 - r12);
-  const Vec r124 = r120 * Scalar(0.3476146364057434) +
-                   (r6 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
-                    r8 * Scalar(0.007681236767409631));
-  const Vec r125 = r121 * Scalar(0.3476146364057434);
-  const Vec r126 = r88 * c4 + (r95 * t17 + r75 * t107) + r99 * t18 - r90 * s4;
-  const Vec r127 = r100 * t18 + (r76 * t107 + r89 * c4 + r96 * t17) - r91 * s4;
-  const Vec r128 = r119 * t111 + r14 * qd[1] + r123 * t0;
-  const Vec r129 = r115 * t111 + r121 * t0;
-  const Vec r130 = r108 * qd[1] + r13 * t89 + r123 * t1;
-  const Vec r131 = r121 * t1 + r109 * qd[1];
-  const Vec r132 = r128 * qd[0] +
-                   (r117 * qdd[0] - (r120 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
-                   t84 * r5;
-  const Vec r133 = r118 * qdd[0] - r121 * Scalar(22.71885132005558) + r129 * qd[0];
-  const Vec r134 = r101 * qd[0] + (t75 * r11 + r94 * qdd[0]);
-  const Vec r135 = r102 * qd[0] + r93 * qdd[0];
-  const Vec r136 = r112 * t11 + r110 * t7 + t69 * r18 + t68 * r19;
-  const Vec r137 = t11 * r113 + t7 * r111;
-  const Vec r138 = r88 * t2 +
-                   (r58 * t3 + (t34 * r49 + r43 * t37 + t52 * r25 + t60 * r26) + r84 * t20) +
-                   t63 * r16 - t64 * r21 + r90 * t17;
-  const Vec r139 = r91 * t17 + (t34 * r50 + (r89 * t2 + r59 * t3 + t20 * r85));
-  const Vec r140 =
-      r62 * t26 + r64 * t24 +
-      (t94 * r29 + (r32 * t49 + (r37 * t28 + r31 * t50) + r60 * t27 + (t47 * r41 + t58 * r27)));
-  const Vec r141 = r63 * t26 + t28 * r38 + r65 * t24 + t47 * r42;
-  const Vec r142 = r101 * c23 + r103 * s23 + (r128 * c2 + r105 * t109 + r130 * s2);
-  const Vec r143 = r102 * c23 + (r129 * c2 + r106 * t109 + r131 * s2) + r104 * s23;
-  const Vec r144 = r126 + (r108 * t0 + r14 * t1 + r116 * t110);
-  const Vec r145 = r127 + (r115 * t110 + r109 * t0);
-  const Vec r146 = r86 + (r58 * t24 - r84 * t25);
-  const Vec r147 = r87 + (t24 * r59 - t25 * r85);
-  const Vec r148 = r61 + (r60 * t39 - r37 * t38);
-  const Vec r149 = -t38 * r38;
-  const Vec r150 = r130 * qd[0] +
-                   (r124 * qdd[0] + (r114 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
-                   t86 * r5;
-  const Vec r151 = r125 * qdd[0] + r115 * Scalar(22.71885132005558) + r131 * qd[0];
-  const Vec r152 = r103 * qd[0] + r97 * qdd[0] - t77 * r11;
-  const Vec r153 = r104 * qd[0] + r98 * qdd[0];
-  const Vec r154 = r110 * t11 - r112 * t7 - t69 * r19 + t68 * r18;
-  const Vec r155 = t11 * r111 - t7 * r113;
-  const Vec r156 = r88 * t17 +
-                   (r58 * t20 + (t37 * r49 - t34 * r43 + t52 * r26 - t60 * r25) - r84 * t3) -
-                   t63 * r20 + t64 * r15 - r90 * t2;
-  const Vec r157 = t37 * r50 + (r89 * t17 - r85 * t3 + t20 * r59) - r91 * t2;
-  const Vec r158 =
-      r64 * t26 - r62 * t24 +
-      (t90 * r27 + (r32 * t50 + t46 * r41 - (r37 * t27 + r31 * t49) + (r60 * t28 + t58 * r30)));
-  const Vec r159 = t46 * r42 - (r63 * t24 + t27 * r38) + r65 * t26;
-  const Vec r160 = r152 * c23 - r134 * s23;
-  const Vec r161 = r153 * c23 - r135 * s23;
-  const Vec r162 = r160 + (r150 * c2 - r132 * s2);
-  const Vec r163 = r161 + (r151 * c2 - r133 * s2);
-  const Vec r164 = r160 + (r154 * c3 - r136 * s3);
-  const Vec r165 = r161 + (r155 * c3 - r137 * s3);
-  const Vec r166 = r156 * c4 - r138 * s4;
-  const Vec r167 = r157 * c4 - r139 * s4;
-  const Vec r168 = r158 * c5 - r140 * s5;
-  const Vec r169 = r159 * c5 - r141 * s5;
+  const Scalar t111 = t1*Scalar(2);
+  const Vec r120 = r110*c3 - r112*s3;
+  const Vec r121 = r111*c3 - r113*s3;
+  const Vec r122 = r120 - r6*Scalar(0.7469110106831914);
+  const Vec r123 = r122 + (Scalar(1.601861202)*r1 - r12);
+  const Vec r124 = r120*Scalar(0.3476146364057434)
+      + (r6*Scalar(1.7331917907777477) + Scalar(0.690314699)*r1 - r8*Scalar(0.007681236767409631));
+  const Vec r125 = r121*Scalar(0.3476146364057434);
+  const Vec r126 = r88*c4 + (r95*t17 + r75*t107) + r99*t18 - r90*s4;
+  const Vec r127 = r100*t18 + (r76*t107 + r89*c4 + r96*t17) - r91*s4;
+  const Vec r128 = r119*t111 + r14*qd[1] + r123*t0;
+  const Vec r129 = r115*t111 + r121*t0;
+  const Vec r130 = r108*qd[1] + r13*t89 + r123*t1;
+  const Vec r131 = r121*t1 + r109*qd[1];
+  const Vec r132 = r128*qd[0]
+      + (r117*qdd[0] - (r120*Scalar(22.71885132005558) + Scalar(37.2347379)*r1)) + t84*r5;
+  const Vec r133 = r118*qdd[0] - r121*Scalar(22.71885132005558) + r129*qd[0];
+  const Vec r134 = r101*qd[0] + (t75*r11 + r94*qdd[0]);
+  const Vec r135 = r102*qd[0] + r93*qdd[0];
+  const Vec r136 = r112*t11 + r110*t7 + t69*r18 + t68*r19;
+  const Vec r137 = t11*r113 + t7*r111;
+  const Vec r138 = r88*t2 + (r58*t3 + (t34*r49 + r43*t37 + t52*r25 + t60*r26) + r84*t20) + t63*r16
+      - t64*r21 + r90*t17;
+  const Vec r139 = r91*t17 + (t34*r50 + (r89*t2 + r59*t3 + t20*r85));
+  const Vec r140 = r62*t26 + r64*t24
+      + (t94*r29 + (r32*t49 + (r37*t28 + r31*t50) + r60*t27 + (t47*r41 + t58*r27)));
+  const Vec r141 = r63*t26 + t28*r38 + r65*t24 + t47*r42;
+  const Vec r142 = r101*c23 + r103*s23 + (r128*c2 + r105*t109 + r130*s2);
+  const Vec r143 = r102*c23 + (r129*c2 + r106*t109 + r131*s2) + r104*s23;
+  const Vec r144 = r126 + (r108*t0 + r14*t1 + r116*t110);
+  const Vec r145 = r127 + (r115*t110 + r109*t0);
+  const Vec r146 = r86 + (r58*t24 - r84*t25);
+  const Vec r147 = r87 + (t24*r59 - t25*r85);
+  const Vec r148 = r61 + (r60*t39 - r37*t38);
+  const Vec r149 = -t38*r38;
+  const Vec r150 = r130*qd[0]
+      + (r124*qdd[0] + (r114*Scalar(22.71885132005558) + Scalar(1.024164)*r1)) - t86*r5;
+  const Vec r151 = r125*qdd[0] + r115*Scalar(22.71885132005558) + r131*qd[0];
+  const Vec r152 = r103*qd[0] + r97*qdd[0] - t77*r11;
+  const Vec r153 = r104*qd[0] + r98*qdd[0];
+  const Vec r154 = r110*t11 - r112*t7 - t69*r19 + t68*r18;
+  const Vec r155 = t11*r111 - t7*r113;
+  const Vec r156 = r88*t17 + (r58*t20 + (t37*r49 - t34*r43 + t52*r26 - t60*r25) - r84*t3) - t63*r20
+      + t64*r15 - r90*t2;
+  const Vec r157 = t37*r50 + (r89*t17 - r85*t3 + t20*r59) - r91*t2;
+  const Vec r158 = r64*t26 - r62*t24
+      + (t90*r27 + (r32*t50 + t46*r41 - (r37*t27 + r31*t49) + (r60*t28 + t58*r30)));
+  const Vec r159 = t46*r42 - (r63*t24 + t27*r38) + r65*t26;
+  const Vec r160 = r152*c23 - r134*s23;
+  const Vec r161 = r153*c23 - r135*s23;
+  const Vec r162 = r160 + (r150*c2 - r132*s2);
+  const Vec r163 = r161 + (r151*c2 - r133*s2);
+  const Vec r164 = r160 + (r154*c3 - r136*s3);
+  const Vec r165 = r161 + (r155*c3 - r137*s3);
+  const Vec r166 = r156*c4 - r138*s4;
+  const Vec r167 = r157*c4 - r139*s4;
+  const Vec r168 = r158*c5 - r140*s5;
+  const Vec r169 = r159*c5 - r141*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r162[0];
   dtau_dq[2] = r164[0];
@@ -4322,416 +4286,396 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r147[1];
   dtau_dqd[34] = r149[1];
   dtau_dqd[35] = r40[1];
-#else
+  #else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2 * qdd[0];
-  const Scalar t5 = t0 * t1;
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t5 = t0*t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
-  const Scalar t8 = (t1 * t1);
-  const Scalar t9 = c2 * qdd[0];
-  const Scalar t10 = (qd[1] * qd[1]);
-  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
-  const Scalar t12 = t11 * c3 - t7 * s3;
-  const Scalar t13 = t11 * s3 + t7 * c3;
-  const Scalar t14 = t0 * qd[1];
-  const Scalar t15 = t9 - t14 * Scalar(2);
-  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
-  const Scalar t17 = s23 * qd[0];
-  const Scalar t18 = c23 * qd[0];
-  const Scalar t19 = t18 * t2;
-  const Scalar t20 = t19 + s23 * qdd[0];
-  const Scalar t21 = t17 * t2;
-  const Scalar t22 = c23 * qdd[0];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1*t1);
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t17 = s23*qd[0];
+  const Scalar t18 = c23*qd[0];
+  const Scalar t19 = t18*t2;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t21 = t17*t2;
+  const Scalar t22 = c23*qdd[0];
   const Scalar t23 = t22 - t21;
   // Link 4, outward
-  const Scalar t24 = t17 * c4 - s4 * t2;
-  const Scalar t25 = t17 * s4 + c4 * t2;
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t25 = t17*s4 + c4*t2;
   const Scalar t26 = t18 + qd[3];
-  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17 * t18;
+  const Scalar t29 = t17*t18;
   const Scalar t30 = t3 - t29;
-  const Scalar t31 = (t18 * t18);
-  const Scalar t32 = (t2 * t2);
+  const Scalar t31 = (t18*t18);
+  const Scalar t32 = (t2*t2);
   const Scalar t33 = t31 + t32;
-  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
   const Scalar t36 = t23 - t21;
-  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24 * c5 + t26 * s5;
-  const Scalar t39 = t26 * c5 - t24 * s5;
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
   const Scalar t40 = t25 + qd[4];
-  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
-  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
-  const Scalar t43 = (t17 * t17);
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t43 = (t17*t17);
   const Scalar t44 = t43 + t32;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
-  const Scalar t47 = t34 * c4 + t37 * s4;
-  const Scalar t48 = t38 * t39;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t48 = t38*t39;
   const Scalar t49 = t48 - t42;
-  const Scalar t50 = (t38 * t38) + (t40 * t40);
-  const Scalar t51 = t39 * t40;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t51 = t39*t40;
   const Scalar t52 = t41 + t51;
-  const Scalar t53 = t37 * c4 - t34 * s4;
-  const Scalar t54 = t47 * c5 + t46 * s5;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   // Link 5, inward
-  const Scalar t57 =
-      t53 * Scalar(0.09104273078360534) +
-      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
-  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
-                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
-  const Scalar t60 = t49 * c5 + t50 * s5;
-  const Scalar t61 = t50 * c5 - t49 * s5;
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
   // Link 4, inward
-  const Scalar t62 = t58 * s5 + t27;
-  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
-                     t25 * (t26 * Scalar(0.00429965267325087)) +
-                     t62 * Scalar(0.0008061848762345381);
-  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
-  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
-                     t57 * (s5 * Scalar(2.1405333333333334));
-  const Scalar t66 = t52 * s4 + t60 * c4;
-  const Scalar t67 = t52 * c4 - t60 * s4;
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
   // Link 3, inward
-  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
-  const Scalar t69 =
-      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
-  const Scalar t73 = t68 * c3 - t69 * s3;
-  const Scalar t74 = t68 * s3 + t69 * c3;
-  const Scalar t75 =
-      t65 * Scalar(0.06377551020408163) +
-      (t67 * Scalar(0.012428571428571428) +
-       (t16 * Scalar(2.329278273809524) +
-        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
-  const Scalar t76 = t63 * c4 + t16;
-  const Scalar t77 = t64 * s4 +
-                     (t67 * Scalar(0.26516326530612244) +
-                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
-                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
-                     t76 * Scalar(79.10779783163265);
-  const Scalar t78 = t1 * qd[1];
-  const Scalar t79 = (t0 * t0);
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Scalar t79 = (t0*t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
   const Scalar t83 = t10 - t79;
-  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
-                     (t35 * Scalar(0.40263205597517354) -
-                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
-                       t78 * Scalar(0.015362473534819262)) +
-                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
-                       t36 * Scalar(0.011855242163588823))) -
-                     t73 * Scalar(0.13996079574310688);
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r2 = Scalar(0.372123081) * r1;
-  const Vec r3 = Scalar(0.924226165) * r0;
-  const Vec r4 = -s2 * r3;
-  const Vec r5 = -r4 * Scalar(0.02569825536155428);
-  const Vec r6 = c2 * r3;
-  const Vec r7 = r6 * Scalar(0.7469110106831914);
-  const Vec r8 = Scalar(0.0070992) * r1;
-  const Vec r9 = -Scalar(0.004704) * r0;
-  const Vec r10 = r6 * Scalar(0.02569825536155428);
+  const Vec r2 = Scalar(0.372123081)*r1;
+  const Vec r3 = Scalar(0.924226165)*r0;
+  const Vec r4 = -s2*r3;
+  const Vec r5 = -r4*Scalar(0.02569825536155428);
+  const Vec r6 = c2*r3;
+  const Vec r7 = r6*Scalar(0.7469110106831914);
+  const Vec r8 = Scalar(0.0070992)*r1;
+  const Vec r9 = -Scalar(0.004704)*r0;
+  const Vec r10 = r6*Scalar(0.02569825536155428);
   const Vec r11 = -(r7 + r8);
-  const Scalar t89 = t0 * Scalar(2);
-  const Vec r12 = -(r4 * Scalar(0.1582435182410141) + r6 * Scalar(0.015362473534819262));
-  const Vec r13 = -s23 * r9;
-  const Vec r14 = r13 * Scalar(79.10779783163265);
-  const Vec r15 = c23 * r9;
-  const Vec r16 = r2 - r4 * Scalar(0.13996079574310688);
-  const Vec r17 = -r6 * Scalar(0.13996079574310688);
-  const Vec r18 = Scalar(0.372123081) * r0;
-  const Vec r19 = -r2 * Scalar(0.012640978859357558);
-  const Vec r20 = -r18 * Scalar(0.012640978859357558);
-  const Vec r21 = r2 * Scalar(0.028683086443649003);
-  const Vec r22 = r18 * Scalar(0.028683086443649003);
-  const Vec r23 = r16 * c3 - r17 * s3;
-  const Vec r24 = r16 * s3 + r17 * c3;
-  const Vec r25 = r13 * Scalar(0.26516326530612244) + r15 * Scalar(0.012428571428571428) +
-                  r6 * Scalar(0.0013455407854634802);
-  const Vec r26 = -(r24 * Scalar(0.003341862043757506) + r2 * Scalar(0.0033519232310129134));
-  const Vec r27 = -r18 * Scalar(0.0033519232310129134);
-  const Vec r28 = r15 * Scalar(0.06377551020408163);
-  const Vec r29 = -Scalar(0.0003) * r1;
-  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
-  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
-  const Vec r30 = r13 * s4 - c4 * r19;
-  const Vec r31 = -c4 * r20;
-  const Scalar t92 = t26 * Scalar(0.2763605442176871);
-  const Scalar t93 = t24 * Scalar(0.2763605442176871);
-  const Vec r32 = r14 * c4 - s4 * r2;
-  const Vec r33 = -s4 * r18;
-  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
-  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
-  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
-  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
-  const Vec r34 = r32 * Scalar(0.0008061848762345381);
-  const Vec r35 = r33 * Scalar(0.0008061848762345381);
-  const Vec r36 = r23 * Scalar(0.003341862043757506) - r2 * Scalar(0.0001571093086805868);
-  const Vec r37 = -r18 * Scalar(0.0001571093086805868);
-  const Vec r38 = r26 * c4 - r25 * s4;
-  const Vec r39 = c4 * r27;
-  const Vec r40 = -r30 * Scalar(0.051479591836734694);
-  const Vec r41 = -r31 * Scalar(0.051479591836734694);
-  const Vec r42 = -Scalar(0.00024216) * r0;
-  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
-  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
-  const Vec r43 = r34 * s5 + r28 * c5;
-  const Vec r44 = r35 * s5 + c5 * r29;
-  const Scalar t100 = t40 * Scalar(1.3333333333333333);
-  const Scalar t101 = t38 * Scalar(1.3333333333333333);
-  const Vec r45 = r32 * t97 + r28 * t91;
-  const Vec r46 = r33 * t97 + t91 * r29;
-  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
-  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
-  const Vec r47 = -r43 * Scalar(0.13333333333333333);
-  const Vec r48 = -r44 * Scalar(0.13333333333333333);
-  const Vec r49 = Scalar(4e-05) * r1;
-  const Vec r50 = r45 * t103 + t99 * r40;
-  const Vec r51 = t99 * r41 + t103 * r46;
-  const Vec r52 = t99 * r42;
-  const Vec r53 = -r40 * Scalar(0.24142715559960357);
-  const Vec r54 = -r41 * Scalar(0.24142715559960357);
-  const Vec r55 = -r42 * Scalar(0.24142715559960357);
-  const Vec r56 = r45 * Scalar(0.09104273078360534);
-  const Vec r57 = r46 * Scalar(0.09104273078360534);
-  const Vec r58 = r26 * s4 + r25 * c4;
-  const Vec r59 = s4 * r27;
+  const Scalar t89 = t0*Scalar(2);
+  const Vec r12 = -(r4*Scalar(0.1582435182410141) + r6*Scalar(0.015362473534819262));
+  const Vec r13 = -s23*r9;
+  const Vec r14 = r13*Scalar(79.10779783163265);
+  const Vec r15 = c23*r9;
+  const Vec r16 = r2 - r4*Scalar(0.13996079574310688);
+  const Vec r17 = -r6*Scalar(0.13996079574310688);
+  const Vec r18 = Scalar(0.372123081)*r0;
+  const Vec r19 = -r2*Scalar(0.012640978859357558);
+  const Vec r20 = -r18*Scalar(0.012640978859357558);
+  const Vec r21 = r2*Scalar(0.028683086443649003);
+  const Vec r22 = r18*Scalar(0.028683086443649003);
+  const Vec r23 = r16*c3 - r17*s3;
+  const Vec r24 = r16*s3 + r17*c3;
+  const Vec r25 = r13*Scalar(0.26516326530612244) + r15*Scalar(0.012428571428571428)
+      + r6*Scalar(0.0013455407854634802);
+  const Vec r26 = -(r24*Scalar(0.003341862043757506) + r2*Scalar(0.0033519232310129134));
+  const Vec r27 = -r18*Scalar(0.0033519232310129134);
+  const Vec r28 = r15*Scalar(0.06377551020408163);
+  const Vec r29 = -Scalar(0.0003)*r1;
+  const Scalar t90 = -t57*Scalar(2.1405333333333334);
+  const Scalar t91 = -s5*Scalar(2.1405333333333334);
+  const Vec r30 = r13*s4 - c4*r19;
+  const Vec r31 = -c4*r20;
+  const Scalar t92 = t26*Scalar(0.2763605442176871);
+  const Scalar t93 = t24*Scalar(0.2763605442176871);
+  const Vec r32 = r14*c4 - s4*r2;
+  const Vec r33 = -s4*r18;
+  const Scalar t94 = t57*Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26*Scalar(0.00429965267325087);
+  const Scalar t96 = -t25*Scalar(0.00429965267325087);
+  const Scalar t97 = c5*Scalar(0.0017256656004092366);
+  const Vec r34 = r32*Scalar(0.0008061848762345381);
+  const Vec r35 = r33*Scalar(0.0008061848762345381);
+  const Vec r36 = r23*Scalar(0.003341862043757506) - r2*Scalar(0.0001571093086805868);
+  const Vec r37 = -r18*Scalar(0.0001571093086805868);
+  const Vec r38 = r26*c4 - r25*s4;
+  const Vec r39 = c4*r27;
+  const Vec r40 = -r30*Scalar(0.051479591836734694);
+  const Vec r41 = -r31*Scalar(0.051479591836734694);
+  const Vec r42 = -Scalar(0.00024216)*r0;
+  const Scalar t98 = -t55*Scalar(0.16518004625041294);
+  const Scalar t99 = -t38*Scalar(0.16518004625041294);
+  const Vec r43 = r34*s5 + r28*c5;
+  const Vec r44 = r35*s5 + c5*r29;
+  const Scalar t100 = t40*Scalar(1.3333333333333333);
+  const Scalar t101 = t38*Scalar(1.3333333333333333);
+  const Vec r45 = r32*t97 + r28*t91;
+  const Vec r46 = r33*t97 + t91*r29;
+  const Scalar t102 = -t55*Scalar(0.062289772019434406);
+  const Scalar t103 = -t40*Scalar(0.062289772019434406);
+  const Vec r47 = -r43*Scalar(0.13333333333333333);
+  const Vec r48 = -r44*Scalar(0.13333333333333333);
+  const Vec r49 = Scalar(4e-05)*r1;
+  const Vec r50 = r45*t103 + t99*r40;
+  const Vec r51 = t99*r41 + t103*r46;
+  const Vec r52 = t99*r42;
+  const Vec r53 = -r40*Scalar(0.24142715559960357);
+  const Vec r54 = -r41*Scalar(0.24142715559960357);
+  const Vec r55 = -r42*Scalar(0.24142715559960357);
+  const Vec r56 = r45*Scalar(0.09104273078360534);
+  const Vec r57 = r46*Scalar(0.09104273078360534);
+  const Vec r58 = r26*s4 + r25*c4;
+  const Vec r59 = s4*r27;
   const Vec r60 = r58 + r45;
   const Vec r61 = r46 + r59;
-  const Vec r62 = r38 * s5 + r36 * c5;
-  const Vec r63 = r39 * s5 + c5 * r37;
-  const Scalar t104 = t38 * Scalar(2);
-  const Scalar t105 = t40 * Scalar(2);
-  const Vec r64 = r38 * c5 - r36 * s5;
-  const Vec r65 = r39 * c5 - s5 * r37;
+  const Vec r62 = r38*s5 + r36*c5;
+  const Vec r63 = r39*s5 + c5*r37;
+  const Scalar t104 = t38*Scalar(2);
+  const Scalar t105 = t40*Scalar(2);
+  const Vec r64 = r38*c5 - r36*s5;
+  const Vec r65 = r39*c5 - s5*r37;
   const Vec r66 = r64 + r40;
   const Vec r67 = r65 + r41;
-  const Vec r68 = r53 * c5;
-  const Vec r69 = r54 * c5;
-  const Vec r70 = c5 * r55;
-  const Vec r71 = r53 * s5;
-  const Vec r72 = r54 * s5;
-  const Vec r73 = s5 * r55;
-  const Vec r74 = -(r23 * Scalar(0.029444357416787054) + r71);
+  const Vec r68 = r53*c5;
+  const Vec r69 = r54*c5;
+  const Vec r70 = c5*r55;
+  const Vec r71 = r53*s5;
+  const Vec r72 = r54*s5;
+  const Vec r73 = s5*r55;
+  const Vec r74 = -(r23*Scalar(0.029444357416787054) + r71);
   const Vec r75 = -r72;
   const Vec r76 = -r73;
-  const Vec r77 = r71 * Scalar(21.334975369458128) + r23;
-  const Vec r78 = r72 * Scalar(21.334975369458128);
-  const Vec r79 = r73 * Scalar(21.334975369458128);
+  const Vec r77 = r71*Scalar(21.334975369458128) + r23;
+  const Vec r78 = r72*Scalar(21.334975369458128);
+  const Vec r79 = r73*Scalar(21.334975369458128);
   const Vec r80 = r77 - r21;
   const Vec r81 = r78 - r22;
-  const Scalar t106 = t17 * Scalar(2);
-  const Vec r82 = -(r64 + r40 * Scalar(2.6518004625041294));
-  const Vec r83 = -(r41 * Scalar(2.6518004625041294) + r65);
-  const Vec r84 = -r42 * Scalar(2.6518004625041294);
-  const Vec r85 = r58 + r45 * Scalar(0.3771022798056559);
-  const Vec r86 = r46 * Scalar(0.3771022798056559) + r59;
-  const Vec r87 = r60 * t39 + (r43 * t101 + t102 * r45) + r62 * t105;
-  const Vec r88 = t101 * r44 + (t105 * r63 + t39 * r61) + t102 * r46;
-  const Vec r89 = r60 * t40 + r50 + r85 * qd[4] + r66 * t38;
-  const Vec r90 = r51 + (r86 * qd[4] + r61 * t40 + t38 * r67);
-  const Vec r91 = r52 + t38 * r42;
-  const Vec r92 = r62 * t104 + (r43 * t100 + t98 * r40 - r47 * qd[4]) + r66 * t39;
-  const Vec r93 = t100 * r44 - r48 * qd[4] + t39 * r67 + t104 * r63 + t98 * r41;
-  const Vec r94 = t98 * r42 + (t39 * r42 - r49 * qd[4]);
-  const Vec r95 = r56 * c4 + r68 * s4;
-  const Vec r96 = r57 * c4 + r69 * s4;
-  const Vec r97 = r70 * s4;
-  const Vec r98 = -(r95 + (r13 * Scalar(2.2690558035714288) + r6 * Scalar(0.011855242163588823)));
+  const Scalar t106 = t17*Scalar(2);
+  const Vec r82 = -(r64 + r40*Scalar(2.6518004625041294));
+  const Vec r83 = -(r41*Scalar(2.6518004625041294) + r65);
+  const Vec r84 = -r42*Scalar(2.6518004625041294);
+  const Vec r85 = r58 + r45*Scalar(0.3771022798056559);
+  const Vec r86 = r46*Scalar(0.3771022798056559) + r59;
+  const Vec r87 = r60*t39 + (r43*t101 + t102*r45) + r62*t105;
+  const Vec r88 = t101*r44 + (t105*r63 + t39*r61) + t102*r46;
+  const Vec r89 = r60*t40 + r50 + r85*qd[4] + r66*t38;
+  const Vec r90 = r51 + (r86*qd[4] + r61*t40 + t38*r67);
+  const Vec r91 = r52 + t38*r42;
+  const Vec r92 = r62*t104 + (r43*t100 + t98*r40 - r47*qd[4]) + r66*t39;
+  const Vec r93 = t100*r44 - r48*qd[4] + t39*r67 + t104*r63 + t98*r41;
+  const Vec r94 = t98*r42 + (t39*r42 - r49*qd[4]);
+  const Vec r95 = r56*c4 + r68*s4;
+  const Vec r96 = r57*c4 + r69*s4;
+  const Vec r97 = r70*s4;
+  const Vec r98 = -(r95 + (r13*Scalar(2.2690558035714288) + r6*Scalar(0.011855242163588823)));
   const Vec r99 = -r96;
   const Vec r100 = -r97;
-  const Vec r101 = r95 * Scalar(21.334975369458128) +
-                   (r15 * Scalar(2.2690558035714288) + r6 * Scalar(0.40263205597517354));
-  const Vec r102 = r96 * Scalar(21.334975369458128);
-  const Vec r103 = r97 * Scalar(21.334975369458128);
-  const Vec r104 = r68 * c4 - r56 * s4;
-  const Vec r105 = r69 * c4 - r57 * s4;
-  const Vec r106 = r70 * c4;
-  const Vec r107 = r104 + r24 * Scalar(0.029444357416787054);
+  const Vec r101 = r95*Scalar(21.334975369458128)
+      + (r15*Scalar(2.2690558035714288) + r6*Scalar(0.40263205597517354));
+  const Vec r102 = r96*Scalar(21.334975369458128);
+  const Vec r103 = r97*Scalar(21.334975369458128);
+  const Vec r104 = r68*c4 - r56*s4;
+  const Vec r105 = r69*c4 - r57*s4;
+  const Vec r106 = r70*c4;
+  const Vec r107 = r104 + r24*Scalar(0.029444357416787054);
   const Vec r108 = r107 + (r77 + r13);
   const Vec r109 = r105 + r78;
   const Vec r110 = r106 + r79;
-  const Scalar t107 = t2 * Scalar(2);
+  const Scalar t107 = t2*Scalar(2);
   const Vec r111 = r107 + (r21 - r13);
   const Vec r112 = r105 + r22;
-  const Scalar t108 = t18 * Scalar(2);
-  const Vec r113 = r104 * Scalar(21.334975369458128) + (r24 + r15);
-  const Vec r114 = r105 * Scalar(21.334975369458128);
-  const Vec r115 = r106 * Scalar(21.334975369458128);
-  const Vec r116 = r74 - r2 * Scalar(0.805042845487996) - r113;
-  const Vec r117 = r75 - r18 * Scalar(0.805042845487996) - r114;
+  const Scalar t108 = t18*Scalar(2);
+  const Vec r113 = r104*Scalar(21.334975369458128) + (r24 + r15);
+  const Vec r114 = r105*Scalar(21.334975369458128);
+  const Vec r115 = r106*Scalar(21.334975369458128);
+  const Vec r116 = r74 - r2*Scalar(0.805042845487996) - r113;
+  const Vec r117 = r75 - r18*Scalar(0.805042845487996) - r114;
   const Vec r118 = r76 - r115;
-  const Vec r119 = r85 * s5 + (r47 * c5 - r28 * Scalar(5.333333333333333));
-  const Vec r120 = r48 * c5 - r29 * Scalar(5.333333333333333) + r86 * s5;
-  const Vec r121 = c5 * r49;
-  const Vec r122 = r85 * c5 + (r34 - r47 * s5);
-  const Vec r123 = r35 - r48 * s5 + r86 * c5;
-  const Vec r124 = -s5 * r49;
-  const Vec r125 = r89 * c5 + (r32 * t96 + t93 * r30) + r92 * s5;
-  const Vec r126 = r90 * c5 + (t93 * r31 + t96 * r33) + r93 * s5;
-  const Vec r127 = r94 * s5 + r91 * c5;
-  const Vec r128 = r32 * t95 - t24 * r28 - r122 * qd[3] + r87;
-  const Vec r129 = t95 * r33 - t24 * r29 - r123 * qd[3] + r88;
-  const Vec r130 = -r124 * qd[3];
-  const Vec r131 = r82 * qd[3] + (r30 * t92 - t25 * r28) - r89 * s5 + r92 * c5;
-  const Vec r132 = r83 * qd[3] + (t92 * r31 - t25 * r29) - r90 * s5 + r93 * c5;
-  const Vec r133 = r84 * qd[3] - r91 * s5 + r94 * c5;
+  const Vec r119 = r85*s5 + (r47*c5 - r28*Scalar(5.333333333333333));
+  const Vec r120 = r48*c5 - r29*Scalar(5.333333333333333) + r86*s5;
+  const Vec r121 = c5*r49;
+  const Vec r122 = r85*c5 + (r34 - r47*s5);
+  const Vec r123 = r35 - r48*s5 + r86*c5;
+  const Vec r124 = -s5*r49;
+  const Vec r125 = r89*c5 + (r32*t96 + t93*r30) + r92*s5;
+  const Vec r126 = r90*c5 + (t93*r31 + t96*r33) + r93*s5;
+  const Vec r127 = r94*s5 + r91*c5;
+  const Vec r128 = r32*t95 - t24*r28 - r122*qd[3] + r87;
+  const Vec r129 = t95*r33 - t24*r29 - r123*qd[3] + r88;
+  const Vec r130 = -r124*qd[3];
+  const Vec r131 = r82*qd[3] + (r30*t92 - t25*r28) - r89*s5 + r92*c5;
+  const Vec r132 = r83*qd[3] + (t92*r31 - t25*r29) - r90*s5 + r93*c5;
+  const Vec r133 = r84*qd[3] - r91*s5 + r94*c5;
   const Vec r134 = r119 + r98;
   const Vec r135 = r120 + r99;
   const Vec r136 = r100 + r121;
   const Vec r137 = r134 + r19;
   const Vec r138 = r135 + r20;
-  const Vec r139 = r15 * Scalar(2.8763233418367347) - r98 - r134;
+  const Vec r139 = r15*Scalar(2.8763233418367347) - r98 - r134;
   const Vec r140 = -(r135 + r99);
   const Vec r141 = -(r136 + r100);
-  const Vec r142 = r122 * c4 + (r101 + r13 * Scalar(63.68516666666667)) + r82 * s4;
-  const Vec r143 = r123 * c4 + (r102 + r83 * s4);
-  const Vec r144 = r103 + (r124 * c4 + s4 * r84);
-  const Vec r145 = r142 + (r101 + r13 * Scalar(66.5614900085034));
+  const Vec r142 = r122*c4 + (r101 + r13*Scalar(63.68516666666667)) + r82*s4;
+  const Vec r143 = r123*c4 + (r102 + r83*s4);
+  const Vec r144 = r103 + (r124*c4 + s4*r84);
+  const Vec r145 = r142 + (r101 + r13*Scalar(66.5614900085034));
   const Vec r146 = r143 + r102;
   const Vec r147 = r144 + r103;
-  const Vec r148 = r125 + (r116 * t17 + r111 * t108) + r145 * t2;
-  const Vec r149 = r126 + (r117 * t17 + r112 * t108) + r146 * t2;
-  const Vec r150 = r127 + (r118 * t17 + r106 * t108 + r147 * t2);
-  const Vec r151 = r131 * c4 + (r128 * s4 + (r139 * t2 + (r116 * t18 + r80 * t106)));
-  const Vec r152 = r129 * s4 + (r140 * t2 + (r117 * t18 + r81 * t106)) + r132 * c4;
-  const Vec r153 = r133 * c4 + (r118 * t18 + (r130 * s4 + r79 * t106) + r141 * t2);
-  const Vec r154 = r95 * Scalar(21.27093596059113) + (r14 + r15 * Scalar(2.329278273809524));
-  const Vec r155 = r96 * Scalar(21.27093596059113);
-  const Vec r156 = r97 * Scalar(21.27093596059113);
-  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
-  const Vec r157 = r154 + r4 * Scalar(0.007681236767409631);
-  const Vec r158 = -(r157 * Scalar(2) + r6 * Scalar(3.624627099796509));
-  const Vec r159 = -r155 * Scalar(2);
-  const Vec r160 = -r156 * Scalar(2);
-  const Vec r161 = r71 * Scalar(21.27093596059113) - r2 * Scalar(0.029444357416787054);
-  const Vec r162 = r72 * Scalar(21.27093596059113) - r18 * Scalar(0.029444357416787054);
-  const Vec r163 = r73 * Scalar(21.27093596059113);
-  const Vec r164 = -(r104 * Scalar(21.27093596059113) + r2);
-  const Vec r165 = -(r105 * Scalar(21.27093596059113) + r18);
-  const Vec r166 = -r106 * Scalar(21.27093596059113);
-  const Vec r167 = r164 * c3 + r161 * s3;
-  const Vec r168 = r165 * c3 + r162 * s3;
-  const Vec r169 = r166 * c3 + r163 * s3;
+  const Vec r148 = r125 + (r116*t17 + r111*t108) + r145*t2;
+  const Vec r149 = r126 + (r117*t17 + r112*t108) + r146*t2;
+  const Vec r150 = r127 + (r118*t17 + r106*t108 + r147*t2);
+  const Vec r151 = r131*c4 + (r128*s4 + (r139*t2 + (r116*t18 + r80*t106)));
+  const Vec r152 = r129*s4 + (r140*t2 + (r117*t18 + r81*t106)) + r132*c4;
+  const Vec r153 = r133*c4 + (r118*t18 + (r130*s4 + r79*t106) + r141*t2);
+  const Vec r154 = r95*Scalar(21.27093596059113) + (r14 + r15*Scalar(2.329278273809524));
+  const Vec r155 = r96*Scalar(21.27093596059113);
+  const Vec r156 = r97*Scalar(21.27093596059113);
+  const Scalar t109 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r157 = r154 + r4*Scalar(0.007681236767409631);
+  const Vec r158 = -(r157*Scalar(2) + r6*Scalar(3.624627099796509));
+  const Vec r159 = -r155*Scalar(2);
+  const Vec r160 = -r156*Scalar(2);
+  const Vec r161 = r71*Scalar(21.27093596059113) - r2*Scalar(0.029444357416787054);
+  const Vec r162 = r72*Scalar(21.27093596059113) - r18*Scalar(0.029444357416787054);
+  const Vec r163 = r73*Scalar(21.27093596059113);
+  const Vec r164 = -(r104*Scalar(21.27093596059113) + r2);
+  const Vec r165 = -(r105*Scalar(21.27093596059113) + r18);
+  const Vec r166 = -r106*Scalar(21.27093596059113);
+  const Vec r167 = r164*c3 + r161*s3;
+  const Vec r168 = r165*c3 + r162*s3;
+  const Vec r169 = r166*c3 + r163*s3;
   const Vec r170 = r167 + (r7 - r5);
-  const Scalar t110 = Scalar(2) * qd[1];
-  const Vec r171 = r167 * Scalar(0.3476146364057434) + (r157 + Scalar(0.023751) * r1);
-  const Vec r172 = r168 * Scalar(0.3476146364057434) + r155;
-  const Vec r173 = r169 * Scalar(0.3476146364057434) + r156;
+  const Scalar t110 = Scalar(2)*qd[1];
+  const Vec r171 = r167*Scalar(0.3476146364057434) + (r157 + Scalar(0.023751)*r1);
+  const Vec r172 = r168*Scalar(0.3476146364057434) + r155;
+  const Vec r173 = r169*Scalar(0.3476146364057434) + r156;
   const Vec r174 = r167 + (r5 + r8);
-  const Scalar t111 = t1 * Scalar(2);
-  const Vec r175 = r161 * c3 - r164 * s3;
-  const Vec r176 = r162 * c3 - r165 * s3;
-  const Vec r177 = r163 * c3 - r166 * s3;
-  const Vec r178 = r175 - r4 * Scalar(0.7469110106831914);
-  const Vec r179 = r178 + (Scalar(1.601861202) * r1 - r10);
-  const Vec r180 = r175 * Scalar(0.3476146364057434) +
-                   (r4 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
-                    r6 * Scalar(0.007681236767409631));
-  const Vec r181 = r176 * Scalar(0.3476146364057434);
-  const Vec r182 = r177 * Scalar(0.3476146364057434);
-  const Vec r183 = r128 * c4 + (r139 * t17 + r108 * t107) + r145 * t18 - r131 * s4;
-  const Vec r184 = r129 * c4 + (r140 * t17 + r109 * t107) + r146 * t18 - r132 * s4;
-  const Vec r185 = r110 * t107 + r130 * c4 + r141 * t17 + r147 * t18 - r133 * s4;
-  const Vec r186 = r174 * t111 + r12 * qd[1] + r179 * t0;
-  const Vec r187 = r168 * t111 + r176 * t0;
-  const Vec r188 = r169 * t111 + r177 * t0;
-  const Vec r189 = r158 * qd[1] + r11 * t89 + r179 * t1;
-  const Vec r190 = r176 * t1 + r159 * qd[1];
-  const Vec r191 = r177 * t1 + r160 * qd[1];
-  const Vec r192 = r186 * qd[0] +
-                   (r171 * qdd[0] - (r175 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
-                   t84 * r3;
-  const Vec r193 = r172 * qdd[0] - r176 * Scalar(22.71885132005558) + r187 * qd[0];
-  const Vec r194 = r173 * qdd[0] - r177 * Scalar(22.71885132005558) + r188 * qd[0];
-  const Vec r195 = r148 * qd[0] + (t75 * r9 + r137 * qdd[0]);
-  const Vec r196 = r149 * qd[0] + r138 * qdd[0];
-  const Vec r197 = r150 * qd[0] + r136 * qdd[0];
-  const Vec r198 = r164 * t11 + r161 * t7 + t69 * r16 + t68 * r17;
-  const Vec r199 = r165 * t11 + r162 * t7;
-  const Vec r200 = t11 * r166 + t7 * r163;
-  const Vec r201 = r128 * t2 +
-                   (r122 * t20 + (t34 * r68 + r56 * t37 + t52 * r25 + t60 * r26) + r82 * t3) +
-                   t63 * r14 - t64 * r19 + r131 * t17;
-  const Vec r202 = r123 * t20 + t34 * r69 + (t37 * r57 + r83 * t3) + t60 * r27 + r129 * t2 +
-                   r132 * t17 - t64 * r20;
-  const Vec r203 = r133 * t17 + (t34 * r70 + (r130 * t2 + r84 * t3 + t20 * r124));
-  const Vec r204 =
-      r89 * t26 + r92 * t24 +
-      (t94 * r32 + (r38 * t49 + (r47 * t28 + r36 * t50) + r85 * t27 + (t47 * r53 + t58 * r28)));
-  const Vec r205 = t94 * r33 + (r90 * t26 + (t27 * r86 + r48 * t28 + t49 * r39 + t50 * r37) +
-                                r93 * t24 + (t47 * r54 + t58 * r29));
-  const Vec r206 = r91 * t26 + t28 * r49 + r94 * t24 + t47 * r55;
-  const Vec r207 = r148 * c23 + r151 * s23 + (r186 * c2 + r154 * t109 + r189 * s2);
-  const Vec r208 = r149 * c23 + r152 * s23 + (r187 * c2 + r155 * t109 + r190 * s2);
-  const Vec r209 = r150 * c23 + (r188 * c2 + r156 * t109 + r191 * s2) + r153 * s23;
-  const Vec r210 = r183 + (r158 * t0 + r12 * t1 + r170 * t110);
-  const Vec r211 = r184 + (r168 * t110 + r159 * t0);
-  const Vec r212 = r185 + (r169 * t110 + r160 * t0);
-  const Vec r213 = r125 + (r82 * t24 - r122 * t25);
-  const Vec r214 = r126 + (r83 * t24 - r123 * t25);
-  const Vec r215 = r127 + (t24 * r84 - t25 * r124);
-  const Vec r216 = r87 + (r85 * t39 - r47 * t38);
-  const Vec r217 = r88 + (r86 * t39 - r48 * t38);
-  const Vec r218 = -t38 * r49;
-  const Vec r219 = r189 * qd[0] +
-                   (r180 * qdd[0] + (r167 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
-                   t86 * r3;
-  const Vec r220 = r181 * qdd[0] + r168 * Scalar(22.71885132005558) + r190 * qd[0];
-  const Vec r221 = r182 * qdd[0] + r169 * Scalar(22.71885132005558) + r191 * qd[0];
-  const Vec r222 = r151 * qd[0] + r142 * qdd[0] - t77 * r9;
-  const Vec r223 = r152 * qd[0] + r143 * qdd[0];
-  const Vec r224 = r153 * qd[0] + r144 * qdd[0];
-  const Vec r225 = r161 * t11 - r164 * t7 - t69 * r17 + t68 * r16;
-  const Vec r226 = r162 * t11 - r165 * t7;
-  const Vec r227 = t11 * r163 - t7 * r166;
-  const Vec r228 = r128 * t17 +
-                   (t37 * r68 - t34 * r56 + t52 * r26 - t60 * r25 - r122 * t3 + r82 * t20) -
-                   t63 * r2 + t64 * r13 - r131 * t2;
-  const Vec r229 = r129 * t17 + (t37 * r69 + r83 * t20 - (r123 * t3 + t34 * r57) + t52 * r27) -
-                   r132 * t2 - t63 * r18;
-  const Vec r230 = t37 * r70 + (r130 * t17 - r124 * t3 + t20 * r84) - r133 * t2;
-  const Vec r231 =
-      r92 * t26 - r89 * t24 +
-      (t90 * r28 + (r38 * t50 + t46 * r53 - (r47 * t27 + r36 * t49) + (r85 * t28 + t58 * r34)));
-  const Vec r232 = t90 * r29 + (r86 * t28 - t27 * r48 - t49 * r37 + t50 * r39 + t46 * r54 -
-                                r90 * t24 + (r93 * t26 + t58 * r35));
-  const Vec r233 = t46 * r55 - (r91 * t24 + t27 * r49) + r94 * t26;
-  const Vec r234 = r222 * c23 - r195 * s23;
-  const Vec r235 = r223 * c23 - r196 * s23;
-  const Vec r236 = r224 * c23 - r197 * s23;
-  const Vec r237 = r234 + (r219 * c2 - r192 * s2);
-  const Vec r238 = r235 + (r220 * c2 - r193 * s2);
-  const Vec r239 = r236 + (r221 * c2 - r194 * s2);
-  const Vec r240 = r234 + (r225 * c3 - r198 * s3);
-  const Vec r241 = r235 + (r226 * c3 - r199 * s3);
-  const Vec r242 = r236 + (r227 * c3 - r200 * s3);
-  const Vec r243 = r228 * c4 - r201 * s4;
-  const Vec r244 = r229 * c4 - r202 * s4;
-  const Vec r245 = r230 * c4 - r203 * s4;
-  const Vec r246 = r231 * c5 - r204 * s5;
-  const Vec r247 = r232 * c5 - r205 * s5;
-  const Vec r248 = r233 * c5 - r206 * s5;
+  const Scalar t111 = t1*Scalar(2);
+  const Vec r175 = r161*c3 - r164*s3;
+  const Vec r176 = r162*c3 - r165*s3;
+  const Vec r177 = r163*c3 - r166*s3;
+  const Vec r178 = r175 - r4*Scalar(0.7469110106831914);
+  const Vec r179 = r178 + (Scalar(1.601861202)*r1 - r10);
+  const Vec r180 = r175*Scalar(0.3476146364057434)
+      + (r4*Scalar(1.7331917907777477) + Scalar(0.690314699)*r1 - r6*Scalar(0.007681236767409631));
+  const Vec r181 = r176*Scalar(0.3476146364057434);
+  const Vec r182 = r177*Scalar(0.3476146364057434);
+  const Vec r183 = r128*c4 + (r139*t17 + r108*t107) + r145*t18 - r131*s4;
+  const Vec r184 = r129*c4 + (r140*t17 + r109*t107) + r146*t18 - r132*s4;
+  const Vec r185 = r110*t107 + r130*c4 + r141*t17 + r147*t18 - r133*s4;
+  const Vec r186 = r174*t111 + r12*qd[1] + r179*t0;
+  const Vec r187 = r168*t111 + r176*t0;
+  const Vec r188 = r169*t111 + r177*t0;
+  const Vec r189 = r158*qd[1] + r11*t89 + r179*t1;
+  const Vec r190 = r176*t1 + r159*qd[1];
+  const Vec r191 = r177*t1 + r160*qd[1];
+  const Vec r192 = r186*qd[0]
+      + (r171*qdd[0] - (r175*Scalar(22.71885132005558) + Scalar(37.2347379)*r1)) + t84*r3;
+  const Vec r193 = r172*qdd[0] - r176*Scalar(22.71885132005558) + r187*qd[0];
+  const Vec r194 = r173*qdd[0] - r177*Scalar(22.71885132005558) + r188*qd[0];
+  const Vec r195 = r148*qd[0] + (t75*r9 + r137*qdd[0]);
+  const Vec r196 = r149*qd[0] + r138*qdd[0];
+  const Vec r197 = r150*qd[0] + r136*qdd[0];
+  const Vec r198 = r164*t11 + r161*t7 + t69*r16 + t68*r17;
+  const Vec r199 = r165*t11 + r162*t7;
+  const Vec r200 = t11*r166 + t7*r163;
+  const Vec r201 = r128*t2 + (r122*t20 + (t34*r68 + r56*t37 + t52*r25 + t60*r26) + r82*t3) + t63*r14
+      - t64*r19 + r131*t17;
+  const Vec r202 = r123*t20 + t34*r69 + (t37*r57 + r83*t3) + t60*r27 + r129*t2 + r132*t17 - t64*r20;
+  const Vec r203 = r133*t17 + (t34*r70 + (r130*t2 + r84*t3 + t20*r124));
+  const Vec r204 = r89*t26 + r92*t24
+      + (t94*r32 + (r38*t49 + (r47*t28 + r36*t50) + r85*t27 + (t47*r53 + t58*r28)));
+  const Vec r205 = t94*r33
+      + (r90*t26 + (t27*r86 + r48*t28 + t49*r39 + t50*r37) + r93*t24 + (t47*r54 + t58*r29));
+  const Vec r206 = r91*t26 + t28*r49 + r94*t24 + t47*r55;
+  const Vec r207 = r148*c23 + r151*s23 + (r186*c2 + r154*t109 + r189*s2);
+  const Vec r208 = r149*c23 + r152*s23 + (r187*c2 + r155*t109 + r190*s2);
+  const Vec r209 = r150*c23 + (r188*c2 + r156*t109 + r191*s2) + r153*s23;
+  const Vec r210 = r183 + (r158*t0 + r12*t1 + r170*t110);
+  const Vec r211 = r184 + (r168*t110 + r159*t0);
+  const Vec r212 = r185 + (r169*t110 + r160*t0);
+  const Vec r213 = r125 + (r82*t24 - r122*t25);
+  const Vec r214 = r126 + (r83*t24 - r123*t25);
+  const Vec r215 = r127 + (t24*r84 - t25*r124);
+  const Vec r216 = r87 + (r85*t39 - r47*t38);
+  const Vec r217 = r88 + (r86*t39 - r48*t38);
+  const Vec r218 = -t38*r49;
+  const Vec r219 = r189*qd[0]
+      + (r180*qdd[0] + (r167*Scalar(22.71885132005558) + Scalar(1.024164)*r1)) - t86*r3;
+  const Vec r220 = r181*qdd[0] + r168*Scalar(22.71885132005558) + r190*qd[0];
+  const Vec r221 = r182*qdd[0] + r169*Scalar(22.71885132005558) + r191*qd[0];
+  const Vec r222 = r151*qd[0] + r142*qdd[0] - t77*r9;
+  const Vec r223 = r152*qd[0] + r143*qdd[0];
+  const Vec r224 = r153*qd[0] + r144*qdd[0];
+  const Vec r225 = r161*t11 - r164*t7 - t69*r17 + t68*r16;
+  const Vec r226 = r162*t11 - r165*t7;
+  const Vec r227 = t11*r163 - t7*r166;
+  const Vec r228 = r128*t17 + (t37*r68 - t34*r56 + t52*r26 - t60*r25 - r122*t3 + r82*t20) - t63*r2
+      + t64*r13 - r131*t2;
+  const Vec r229 = r129*t17 + (t37*r69 + r83*t20 - (r123*t3 + t34*r57) + t52*r27) - r132*t2
+      - t63*r18;
+  const Vec r230 = t37*r70 + (r130*t17 - r124*t3 + t20*r84) - r133*t2;
+  const Vec r231 = r92*t26 - r89*t24
+      + (t90*r28 + (r38*t50 + t46*r53 - (r47*t27 + r36*t49) + (r85*t28 + t58*r34)));
+  const Vec r232 = t90*r29
+      + (r86*t28 - t27*r48 - t49*r37 + t50*r39 + t46*r54 - r90*t24 + (r93*t26 + t58*r35));
+  const Vec r233 = t46*r55 - (r91*t24 + t27*r49) + r94*t26;
+  const Vec r234 = r222*c23 - r195*s23;
+  const Vec r235 = r223*c23 - r196*s23;
+  const Vec r236 = r224*c23 - r197*s23;
+  const Vec r237 = r234 + (r219*c2 - r192*s2);
+  const Vec r238 = r235 + (r220*c2 - r193*s2);
+  const Vec r239 = r236 + (r221*c2 - r194*s2);
+  const Vec r240 = r234 + (r225*c3 - r198*s3);
+  const Vec r241 = r235 + (r226*c3 - r199*s3);
+  const Vec r242 = r236 + (r227*c3 - r200*s3);
+  const Vec r243 = r228*c4 - r201*s4;
+  const Vec r244 = r229*c4 - r202*s4;
+  const Vec r245 = r230*c4 - r203*s4;
+  const Vec r246 = r231*c5 - r204*s5;
+  const Vec r247 = r232*c5 - r205*s5;
+  const Vec r248 = r233*c5 - r206*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r237[0];
   dtau_dq[2] = r240[0];
@@ -4804,7 +4748,7 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r215[1];
   dtau_dqd[34] = r218[1];
   dtau_dqd[35] = r52[1];
-#endif
+  #endif
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
@@ -4855,264 +4799,246 @@ void inverse_dynamics_derivatives(
   Vec r5{};
   r5[5] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2 * qdd[0];
-  const Scalar t5 = t0 * t1;
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t5 = t0*t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
-  const Scalar t8 = (t1 * t1);
-  const Scalar t9 = c2 * qdd[0];
-  const Scalar t10 = (qd[1] * qd[1]);
-  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
-  const Scalar t12 = t11 * c3 - t7 * s3;
-  const Scalar t13 = t11 * s3 + t7 * c3;
-  const Scalar t14 = t0 * qd[1];
-  const Scalar t15 = t9 - t14 * Scalar(2);
-  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
-  const Scalar t17 = s23 * qd[0];
-  const Scalar t18 = c23 * qd[0];
-  const Scalar t19 = t18 * t2;
-  const Scalar t20 = t19 + s23 * qdd[0];
-  const Scalar t21 = t17 * t2;
-  const Scalar t22 = c23 * qdd[0];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1*t1);
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t17 = s23*qd[0];
+  const Scalar t18 = c23*qd[0];
+  const Scalar t19 = t18*t2;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t21 = t17*t2;
+  const Scalar t22 = c23*qdd[0];
   const Scalar t23 = t22 - t21;
   // Link 4, outward
-  const Scalar t24 = t17 * c4 - s4 * t2;
-  const Scalar t25 = t17 * s4 + c4 * t2;
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t25 = t17*s4 + c4*t2;
   const Scalar t26 = t18 + qd[3];
-  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17 * t18;
+  const Scalar t29 = t17*t18;
   const Scalar t30 = t3 - t29;
-  const Scalar t31 = (t18 * t18);
-  const Scalar t32 = (t2 * t2);
+  const Scalar t31 = (t18*t18);
+  const Scalar t32 = (t2*t2);
   const Scalar t33 = t31 + t32;
-  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
   const Scalar t36 = t23 - t21;
-  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24 * c5 + t26 * s5;
-  const Scalar t39 = t26 * c5 - t24 * s5;
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
   const Scalar t40 = t25 + qd[4];
-  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
-  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
-  const Scalar t43 = (t17 * t17);
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t43 = (t17*t17);
   const Scalar t44 = t43 + t32;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
-  const Scalar t47 = t34 * c4 + t37 * s4;
-  const Scalar t48 = t38 * t39;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t48 = t38*t39;
   const Scalar t49 = t48 - t42;
-  const Scalar t50 = (t38 * t38) + (t40 * t40);
-  const Scalar t51 = t39 * t40;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t51 = t39*t40;
   const Scalar t52 = t41 + t51;
-  const Scalar t53 = t37 * c4 - t34 * s4;
-  const Scalar t54 = t47 * c5 + t46 * s5;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   // Link 5, inward
-  const Scalar t57 =
-      t53 * Scalar(0.09104273078360534) +
-      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
-  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
-                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
-  const Scalar t60 = t49 * c5 + t50 * s5;
-  const Scalar t61 = t50 * c5 - t49 * s5;
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
   // Link 4, inward
-  const Scalar t62 = t58 * s5 + t27;
-  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
-                     t25 * (t26 * Scalar(0.00429965267325087)) +
-                     t62 * Scalar(0.0008061848762345381);
-  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
-  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
-                     t57 * (s5 * Scalar(2.1405333333333334));
-  const Scalar t66 = t52 * s4 + t60 * c4;
-  const Scalar t67 = t52 * c4 - t60 * s4;
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
   // Link 3, inward
-  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
-  const Scalar t69 =
-      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
-  const Scalar t73 = t68 * c3 - t69 * s3;
-  const Scalar t74 = t68 * s3 + t69 * c3;
-  const Scalar t75 =
-      t65 * Scalar(0.06377551020408163) +
-      (t67 * Scalar(0.012428571428571428) +
-       (t16 * Scalar(2.329278273809524) +
-        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
-  const Scalar t76 = t63 * c4 + t16;
-  const Scalar t77 = t64 * s4 +
-                     (t67 * Scalar(0.26516326530612244) +
-                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
-                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
-                     t76 * Scalar(79.10779783163265);
-  const Scalar t78 = t1 * qd[1];
-  const Scalar t79 = (t0 * t0);
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Scalar t79 = (t0*t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
   const Scalar t83 = t10 - t79;
-  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
-                     (t35 * Scalar(0.40263205597517354) -
-                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
-                       t78 * Scalar(0.015362473534819262)) +
-                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
-                       t36 * Scalar(0.011855242163588823))) -
-                     t73 * Scalar(0.13996079574310688);
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r8 = Scalar(0.372123081) * r1;
-  const Vec r9 = Scalar(0.924226165) * r0;
-  const Vec r10 = -s2 * r9;
-  const Vec r11 = -r10 * Scalar(0.02569825536155428);
-  const Vec r12 = c2 * r9;
-  const Vec r13 = r12 * Scalar(0.7469110106831914);
-  const Vec r14 = Scalar(0.0070992) * r1;
-  const Vec r15 = -Scalar(0.004704) * r0;
-  const Vec r16 = r12 * Scalar(0.02569825536155428);
+  const Vec r8 = Scalar(0.372123081)*r1;
+  const Vec r9 = Scalar(0.924226165)*r0;
+  const Vec r10 = -s2*r9;
+  const Vec r11 = -r10*Scalar(0.02569825536155428);
+  const Vec r12 = c2*r9;
+  const Vec r13 = r12*Scalar(0.7469110106831914);
+  const Vec r14 = Scalar(0.0070992)*r1;
+  const Vec r15 = -Scalar(0.004704)*r0;
+  const Vec r16 = r12*Scalar(0.02569825536155428);
   const Vec r17 = -(r13 + r14);
-  const Scalar t89 = t0 * Scalar(2);
-  const Vec r18 = -(r10 * Scalar(0.1582435182410141) + r12 * Scalar(0.015362473534819262));
-  const Vec r19 = -s23 * r15;
-  const Vec r20 = r19 * Scalar(79.10779783163265);
-  const Vec r21 = c23 * r15;
-  const Vec r22 = r8 - r10 * Scalar(0.13996079574310688);
-  const Vec r23 = -r12 * Scalar(0.13996079574310688);
-  const Vec r24 = Scalar(0.372123081) * r2 + r8;
-  const Vec r25 = -r24 * Scalar(0.012640978859357558);
-  const Vec r26 = r24 * Scalar(0.028683086443649003);
-  const Vec r27 = r22 * c3 - r23 * s3;
-  const Vec r28 = r22 * s3 + r23 * c3;
-  const Vec r29 = r12 * Scalar(0.0013455407854634802) + r19 * Scalar(0.26516326530612244) +
-                  r21 * Scalar(0.012428571428571428);
-  const Vec r30 = -(r28 * Scalar(0.003341862043757506) + r24 * Scalar(0.0033519232310129134));
-  const Vec r31 = r21 * Scalar(0.06377551020408163) - Scalar(0.0003) * r3;
-  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
-  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
-  const Vec r32 = r19 * s4 - c4 * r25;
-  const Scalar t92 = t26 * Scalar(0.2763605442176871);
-  const Scalar t93 = t24 * Scalar(0.2763605442176871);
-  const Vec r33 = r20 * c4 - s4 * r24;
-  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
-  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
-  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
-  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
-  const Vec r34 = r33 * Scalar(0.0008061848762345381);
-  const Vec r35 = r27 * Scalar(0.003341862043757506) - r24 * Scalar(0.0001571093086805868);
-  const Vec r36 = r30 * c4 - r29 * s4;
-  const Vec r37 = -(r32 * Scalar(0.051479591836734694) + Scalar(0.00024216) * r4);
-  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
-  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
-  const Vec r38 = r34 * s5 + r31 * c5;
-  const Scalar t100 = t40 * Scalar(1.3333333333333333);
-  const Scalar t101 = t38 * Scalar(1.3333333333333333);
-  const Vec r39 = r33 * t97 + r31 * t91;
-  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
-  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
-  const Vec r40 = Scalar(4e-05) * r5 - r38 * Scalar(0.13333333333333333);
-  const Vec r41 = r39 * t103 + t99 * r37;
-  const Vec r42 = -r37 * Scalar(0.24142715559960357);
-  const Vec r43 = r39 * Scalar(0.09104273078360534);
-  const Vec r44 = r30 * s4 + r29 * c4;
+  const Scalar t89 = t0*Scalar(2);
+  const Vec r18 = -(r10*Scalar(0.1582435182410141) + r12*Scalar(0.015362473534819262));
+  const Vec r19 = -s23*r15;
+  const Vec r20 = r19*Scalar(79.10779783163265);
+  const Vec r21 = c23*r15;
+  const Vec r22 = r8 - r10*Scalar(0.13996079574310688);
+  const Vec r23 = -r12*Scalar(0.13996079574310688);
+  const Vec r24 = Scalar(0.372123081)*r2 + r8;
+  const Vec r25 = -r24*Scalar(0.012640978859357558);
+  const Vec r26 = r24*Scalar(0.028683086443649003);
+  const Vec r27 = r22*c3 - r23*s3;
+  const Vec r28 = r22*s3 + r23*c3;
+  const Vec r29 = r12*Scalar(0.0013455407854634802) + r19*Scalar(0.26516326530612244)
+      + r21*Scalar(0.012428571428571428);
+  const Vec r30 = -(r28*Scalar(0.003341862043757506) + r24*Scalar(0.0033519232310129134));
+  const Vec r31 = r21*Scalar(0.06377551020408163) - Scalar(0.0003)*r3;
+  const Scalar t90 = -t57*Scalar(2.1405333333333334);
+  const Scalar t91 = -s5*Scalar(2.1405333333333334);
+  const Vec r32 = r19*s4 - c4*r25;
+  const Scalar t92 = t26*Scalar(0.2763605442176871);
+  const Scalar t93 = t24*Scalar(0.2763605442176871);
+  const Vec r33 = r20*c4 - s4*r24;
+  const Scalar t94 = t57*Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26*Scalar(0.00429965267325087);
+  const Scalar t96 = -t25*Scalar(0.00429965267325087);
+  const Scalar t97 = c5*Scalar(0.0017256656004092366);
+  const Vec r34 = r33*Scalar(0.0008061848762345381);
+  const Vec r35 = r27*Scalar(0.003341862043757506) - r24*Scalar(0.0001571093086805868);
+  const Vec r36 = r30*c4 - r29*s4;
+  const Vec r37 = -(r32*Scalar(0.051479591836734694) + Scalar(0.00024216)*r4);
+  const Scalar t98 = -t55*Scalar(0.16518004625041294);
+  const Scalar t99 = -t38*Scalar(0.16518004625041294);
+  const Vec r38 = r34*s5 + r31*c5;
+  const Scalar t100 = t40*Scalar(1.3333333333333333);
+  const Scalar t101 = t38*Scalar(1.3333333333333333);
+  const Vec r39 = r33*t97 + r31*t91;
+  const Scalar t102 = -t55*Scalar(0.062289772019434406);
+  const Scalar t103 = -t40*Scalar(0.062289772019434406);
+  const Vec r40 = Scalar(4e-05)*r5 - r38*Scalar(0.13333333333333333);
+  const Vec r41 = r39*t103 + t99*r37;
+  const Vec r42 = -r37*Scalar(0.24142715559960357);
+  const Vec r43 = r39*Scalar(0.09104273078360534);
+  const Vec r44 = r30*s4 + r29*c4;
   const Vec r45 = r44 + r39;
-  const Vec r46 = r36 * s5 + r35 * c5;
-  const Scalar t104 = t38 * Scalar(2);
-  const Scalar t105 = t40 * Scalar(2);
-  const Vec r47 = r36 * c5 - r35 * s5;
+  const Vec r46 = r36*s5 + r35*c5;
+  const Scalar t104 = t38*Scalar(2);
+  const Scalar t105 = t40*Scalar(2);
+  const Vec r47 = r36*c5 - r35*s5;
   const Vec r48 = r47 + r37;
-  const Vec r49 = r42 * c5;
-  const Vec r50 = r42 * s5;
-  const Vec r51 = -(r50 + r27 * Scalar(0.029444357416787054));
-  const Vec r52 = r50 * Scalar(21.334975369458128) + r27;
+  const Vec r49 = r42*c5;
+  const Vec r50 = r42*s5;
+  const Vec r51 = -(r50 + r27*Scalar(0.029444357416787054));
+  const Vec r52 = r50*Scalar(21.334975369458128) + r27;
   const Vec r53 = r52 - r26;
-  const Scalar t106 = t17 * Scalar(2);
-  const Vec r54 = -(r47 + r37 * Scalar(2.6518004625041294));
-  const Vec r55 = r44 + r39 * Scalar(0.3771022798056559);
-  const Vec r56 = r45 * t39 + (r38 * t101 + t102 * r39) + r46 * t105;
-  const Vec r57 = r45 * t40 + r41 + r55 * qd[4] + r48 * t38;
-  const Vec r58 = r46 * t104 + (r38 * t100 + t98 * r37 - r40 * qd[4]) + r48 * t39;
-  const Vec r59 = r43 * c4 + r49 * s4;
-  const Vec r60 = -(r59 + (r12 * Scalar(0.011855242163588823) + r19 * Scalar(2.2690558035714288)));
-  const Vec r61 = r59 * Scalar(21.334975369458128) +
-                  (r12 * Scalar(0.40263205597517354) + r21 * Scalar(2.2690558035714288));
-  const Vec r62 = r49 * c4 - r43 * s4;
-  const Vec r63 = r62 + r28 * Scalar(0.029444357416787054);
+  const Scalar t106 = t17*Scalar(2);
+  const Vec r54 = -(r47 + r37*Scalar(2.6518004625041294));
+  const Vec r55 = r44 + r39*Scalar(0.3771022798056559);
+  const Vec r56 = r45*t39 + (r38*t101 + t102*r39) + r46*t105;
+  const Vec r57 = r45*t40 + r41 + r55*qd[4] + r48*t38;
+  const Vec r58 = r46*t104 + (r38*t100 + t98*r37 - r40*qd[4]) + r48*t39;
+  const Vec r59 = r43*c4 + r49*s4;
+  const Vec r60 = -(r59 + (r12*Scalar(0.011855242163588823) + r19*Scalar(2.2690558035714288)));
+  const Vec r61 = r59*Scalar(21.334975369458128)
+      + (r12*Scalar(0.40263205597517354) + r21*Scalar(2.2690558035714288));
+  const Vec r62 = r49*c4 - r43*s4;
+  const Vec r63 = r62 + r28*Scalar(0.029444357416787054);
   const Vec r64 = r52 + r19 + r63;
-  const Scalar t107 = t2 * Scalar(2);
+  const Scalar t107 = t2*Scalar(2);
   const Vec r65 = r63 + (r26 - r19);
-  const Scalar t108 = t18 * Scalar(2);
-  const Vec r66 = r62 * Scalar(21.334975369458128) + (r28 + r21);
-  const Vec r67 = r51 - r24 * Scalar(0.805042845487996) - r66;
-  const Vec r68 = r40 * c5 - r31 * Scalar(5.333333333333333) + r55 * s5;
-  const Vec r69 = r34 - r40 * s5 + r55 * c5;
-  const Vec r70 = r57 * c5 + (r33 * t96 + t93 * r32) + r58 * s5;
-  const Vec r71 = r56 + (r33 * t95 - r31 * t24) - r69 * qd[3];
-  const Vec r72 = r54 * qd[3] + (r32 * t92 - r31 * t25) - r57 * s5 + r58 * c5;
+  const Scalar t108 = t18*Scalar(2);
+  const Vec r66 = r62*Scalar(21.334975369458128) + (r28 + r21);
+  const Vec r67 = r51 - r24*Scalar(0.805042845487996) - r66;
+  const Vec r68 = r40*c5 - r31*Scalar(5.333333333333333) + r55*s5;
+  const Vec r69 = r34 - r40*s5 + r55*c5;
+  const Vec r70 = r57*c5 + (r33*t96 + t93*r32) + r58*s5;
+  const Vec r71 = r56 + (r33*t95 - r31*t24) - r69*qd[3];
+  const Vec r72 = r54*qd[3] + (r32*t92 - r31*t25) - r57*s5 + r58*c5;
   const Vec r73 = r68 + r60;
   const Vec r74 = r73 + r25;
-  const Vec r75 = r21 * Scalar(2.8763233418367347) - r60 - r73;
-  const Vec r76 = r54 * s4 + (r61 + r19 * Scalar(63.68516666666667)) + r69 * c4;
-  const Vec r77 = r76 + (r61 + r19 * Scalar(66.5614900085034));
-  const Vec r78 = r70 + (r67 * t17 + r65 * t108) + r77 * t2;
-  const Vec r79 = r72 * c4 + (r71 * s4 + (r75 * t2 + (r67 * t18 + r53 * t106)));
-  const Vec r80 = r59 * Scalar(21.27093596059113) + (r20 + r21 * Scalar(2.329278273809524));
-  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
-  const Vec r81 = r80 + r10 * Scalar(0.007681236767409631);
-  const Vec r82 = -(r81 * Scalar(2) + r12 * Scalar(3.624627099796509));
-  const Vec r83 = r50 * Scalar(21.27093596059113) - r24 * Scalar(0.029444357416787054);
-  const Vec r84 = -(r62 * Scalar(21.27093596059113) + r24);
-  const Vec r85 = r84 * c3 + r83 * s3;
+  const Vec r75 = r21*Scalar(2.8763233418367347) - r60 - r73;
+  const Vec r76 = r54*s4 + (r61 + r19*Scalar(63.68516666666667)) + r69*c4;
+  const Vec r77 = r76 + (r61 + r19*Scalar(66.5614900085034));
+  const Vec r78 = r70 + (r67*t17 + r65*t108) + r77*t2;
+  const Vec r79 = r72*c4 + (r71*s4 + (r75*t2 + (r67*t18 + r53*t106)));
+  const Vec r80 = r59*Scalar(21.27093596059113) + (r20 + r21*Scalar(2.329278273809524));
+  const Scalar t109 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r81 = r80 + r10*Scalar(0.007681236767409631);
+  const Vec r82 = -(r81*Scalar(2) + r12*Scalar(3.624627099796509));
+  const Vec r83 = r50*Scalar(21.27093596059113) - r24*Scalar(0.029444357416787054);
+  const Vec r84 = -(r62*Scalar(21.27093596059113) + r24);
+  const Vec r85 = r84*c3 + r83*s3;
   const Vec r86 = r85 + (r13 - r11);
-  const Scalar t110 = Scalar(2) * qd[1];
-  const Vec r87 = r85 * Scalar(0.3476146364057434) + (r81 + Scalar(0.023751) * r1);
+  const Scalar t110 = Scalar(2)*qd[1];
+  const Vec r87 = r85*Scalar(0.3476146364057434) + (r81 + Scalar(0.023751)*r1);
   const Vec r88 = r85 + (r11 + r14);
-  const Scalar t111 = t1 * Scalar(2);
-  const Vec r89 = r83 * c3 - r84 * s3;
-  const Vec r90 = r89 - r10 * Scalar(0.7469110106831914);
-  const Vec r91 = r90 + (Scalar(1.601861202) * r1 - r16);
-  const Vec r92 = r89 * Scalar(0.3476146364057434) +
-                  (r10 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
-                   r12 * Scalar(0.007681236767409631));
-  const Vec r93 = r71 * c4 + (r75 * t17 + r64 * t107) + r77 * t18 - r72 * s4;
-  const Vec r94 = r88 * t111 + r18 * qd[1] + r91 * t0;
-  const Vec r95 = r82 * qd[1] + r17 * t89 + r91 * t1;
-  const Vec r96 = r94 * qd[0] +
-                  (r87 * qdd[0] - (r89 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
-                  t84 * r9;
-  const Vec r97 = r78 * qd[0] + (t75 * r15 + r74 * qdd[0]);
-  const Vec r98 = r84 * t11 + r83 * t7 + t69 * r22 + t68 * r23;
-  const Vec r99 = r71 * t2 +
-                  (r54 * t3 + (t34 * r49 + r43 * t37 + t52 * r29 + t60 * r30) + r69 * t20) +
-                  t63 * r20 - t64 * r25 + r72 * t17;
-  const Vec r100 = r36 * t49 + r35 * t50 + r40 * t28 + t58 * r31 + (r55 * t27 + t47 * r42) +
-                   t94 * r33 + r57 * t26 + r58 * t24;
-  const Vec r101 = r78 * c23 + r79 * s23 + (r94 * c2 + r80 * t109 + r95 * s2);
-  const Vec r102 = r93 + (r82 * t0 + r18 * t1 + r86 * t110);
-  const Vec r103 = r70 + (r54 * t24 - r69 * t25);
-  const Vec r104 = r56 + (r55 * t39 - r40 * t38);
-  const Vec r105 = r95 * qd[0] +
-                   (r92 * qdd[0] + (r85 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
-                   t86 * r9;
-  const Vec r106 = r79 * qd[0] + r76 * qdd[0] - t77 * r15;
-  const Vec r107 = r83 * t11 - r84 * t7 - t69 * r23 + t68 * r22;
-  const Vec r108 = r71 * t17 +
-                   (r54 * t20 + (r49 * t37 - t34 * r43 + t52 * r30 - t60 * r29) - r69 * t3) -
-                   t63 * r24 + t64 * r19 - r72 * t2;
-  const Vec r109 =
-      r58 * t26 - r57 * t24 +
-      (t90 * r31 + (r36 * t50 - r40 * t27 + (t46 * r42 - r35 * t49) + (r55 * t28 + t58 * r34)));
-  const Vec r110 = r106 * c23 - r97 * s23;
-  const Vec r111 = r110 + (r105 * c2 - r96 * s2);
-  const Vec r112 = r110 + (r107 * c3 - r98 * s3);
-  const Vec r113 = r108 * c4 - r99 * s4;
-  const Vec r114 = r109 * c5 - r100 * s5;
+  const Scalar t111 = t1*Scalar(2);
+  const Vec r89 = r83*c3 - r84*s3;
+  const Vec r90 = r89 - r10*Scalar(0.7469110106831914);
+  const Vec r91 = r90 + (Scalar(1.601861202)*r1 - r16);
+  const Vec r92 = r89*Scalar(0.3476146364057434)
+      + (r10*Scalar(1.7331917907777477) + Scalar(0.690314699)*r1 - r12*Scalar(0.007681236767409631));
+  const Vec r93 = r71*c4 + (r75*t17 + r64*t107) + r77*t18 - r72*s4;
+  const Vec r94 = r88*t111 + r18*qd[1] + r91*t0;
+  const Vec r95 = r82*qd[1] + r17*t89 + r91*t1;
+  const Vec r96 = r94*qd[0] + (r87*qdd[0] - (r89*Scalar(22.71885132005558) + Scalar(37.2347379)*r1))
+      + t84*r9;
+  const Vec r97 = r78*qd[0] + (t75*r15 + r74*qdd[0]);
+  const Vec r98 = r84*t11 + r83*t7 + t69*r22 + t68*r23;
+  const Vec r99 = r71*t2 + (r54*t3 + (t34*r49 + r43*t37 + t52*r29 + t60*r30) + r69*t20) + t63*r20
+      - t64*r25 + r72*t17;
+  const Vec r100 = r36*t49 + r35*t50 + r40*t28 + t58*r31 + (r55*t27 + t47*r42) + t94*r33 + r57*t26
+      + r58*t24;
+  const Vec r101 = r78*c23 + r79*s23 + (r94*c2 + r80*t109 + r95*s2);
+  const Vec r102 = r93 + (r82*t0 + r18*t1 + r86*t110);
+  const Vec r103 = r70 + (r54*t24 - r69*t25);
+  const Vec r104 = r56 + (r55*t39 - r40*t38);
+  const Vec r105 = r95*qd[0] + (r92*qdd[0] + (r85*Scalar(22.71885132005558) + Scalar(1.024164)*r1))
+      - t86*r9;
+  const Vec r106 = r79*qd[0] + r76*qdd[0] - t77*r15;
+  const Vec r107 = r83*t11 - r84*t7 - t69*r23 + t68*r22;
+  const Vec r108 = r71*t17 + (r54*t20 + (r49*t37 - t34*r43 + t52*r30 - t60*r29) - r69*t3) - t63*r24
+      + t64*r19 - r72*t2;
+  const Vec r109 = r58*t26 - r57*t24
+      + (t90*r31 + (r36*t50 - r40*t27 + (t46*r42 - r35*t49) + (r55*t28 + t58*r34)));
+  const Vec r110 = r106*c23 - r97*s23;
+  const Vec r111 = r110 + (r105*c2 - r96*s2);
+  const Vec r112 = r110 + (r107*c3 - r98*s3);
+  const Vec r113 = r108*c4 - r99*s4;
+  const Vec r114 = r109*c5 - r100*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r111[0];
   dtau_dq[2] = r112[0];
@@ -5185,7 +5111,7 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r103[5];
   dtau_dqd[34] = r104[5];
   dtau_dqd[35] = r41[5];
-#elif defined(__AVX__)
+  #elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
@@ -5196,324 +5122,305 @@ void inverse_dynamics_derivatives(
   Vec r3{};
   r3[3] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2 * qdd[0];
-  const Scalar t5 = t0 * t1;
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t5 = t0*t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
-  const Scalar t8 = (t1 * t1);
-  const Scalar t9 = c2 * qdd[0];
-  const Scalar t10 = (qd[1] * qd[1]);
-  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
-  const Scalar t12 = t11 * c3 - t7 * s3;
-  const Scalar t13 = t11 * s3 + t7 * c3;
-  const Scalar t14 = t0 * qd[1];
-  const Scalar t15 = t9 - t14 * Scalar(2);
-  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
-  const Scalar t17 = s23 * qd[0];
-  const Scalar t18 = c23 * qd[0];
-  const Scalar t19 = t18 * t2;
-  const Scalar t20 = t19 + s23 * qdd[0];
-  const Scalar t21 = t17 * t2;
-  const Scalar t22 = c23 * qdd[0];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1*t1);
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t17 = s23*qd[0];
+  const Scalar t18 = c23*qd[0];
+  const Scalar t19 = t18*t2;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t21 = t17*t2;
+  const Scalar t22 = c23*qdd[0];
   const Scalar t23 = t22 - t21;
   // Link 4, outward
-  const Scalar t24 = t17 * c4 - s4 * t2;
-  const Scalar t25 = t17 * s4 + c4 * t2;
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t25 = t17*s4 + c4*t2;
   const Scalar t26 = t18 + qd[3];
-  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17 * t18;
+  const Scalar t29 = t17*t18;
   const Scalar t30 = t3 - t29;
-  const Scalar t31 = (t18 * t18);
-  const Scalar t32 = (t2 * t2);
+  const Scalar t31 = (t18*t18);
+  const Scalar t32 = (t2*t2);
   const Scalar t33 = t31 + t32;
-  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
   const Scalar t36 = t23 - t21;
-  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24 * c5 + t26 * s5;
-  const Scalar t39 = t26 * c5 - t24 * s5;
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
   const Scalar t40 = t25 + qd[4];
-  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
-  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
-  const Scalar t43 = (t17 * t17);
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t43 = (t17*t17);
   const Scalar t44 = t43 + t32;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
-  const Scalar t47 = t34 * c4 + t37 * s4;
-  const Scalar t48 = t38 * t39;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t48 = t38*t39;
   const Scalar t49 = t48 - t42;
-  const Scalar t50 = (t38 * t38) + (t40 * t40);
-  const Scalar t51 = t39 * t40;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t51 = t39*t40;
   const Scalar t52 = t41 + t51;
-  const Scalar t53 = t37 * c4 - t34 * s4;
-  const Scalar t54 = t47 * c5 + t46 * s5;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   // Link 5, inward
-  const Scalar t57 =
-      t53 * Scalar(0.09104273078360534) +
-      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
-  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
-                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
-  const Scalar t60 = t49 * c5 + t50 * s5;
-  const Scalar t61 = t50 * c5 - t49 * s5;
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
   // Link 4, inward
-  const Scalar t62 = t58 * s5 + t27;
-  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
-                     t25 * (t26 * Scalar(0.00429965267325087)) +
-                     t62 * Scalar(0.0008061848762345381);
-  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
-  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
-                     t57 * (s5 * Scalar(2.1405333333333334));
-  const Scalar t66 = t52 * s4 + t60 * c4;
-  const Scalar t67 = t52 * c4 - t60 * s4;
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
   // Link 3, inward
-  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
-  const Scalar t69 =
-      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
-  const Scalar t73 = t68 * c3 - t69 * s3;
-  const Scalar t74 = t68 * s3 + t69 * c3;
-  const Scalar t75 =
-      t65 * Scalar(0.06377551020408163) +
-      (t67 * Scalar(0.012428571428571428) +
-       (t16 * Scalar(2.329278273809524) +
-        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
-  const Scalar t76 = t63 * c4 + t16;
-  const Scalar t77 = t64 * s4 +
-                     (t67 * Scalar(0.26516326530612244) +
-                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
-                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
-                     t76 * Scalar(79.10779783163265);
-  const Scalar t78 = t1 * qd[1];
-  const Scalar t79 = (t0 * t0);
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Scalar t79 = (t0*t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
   const Scalar t83 = t10 - t79;
-  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
-                     (t35 * Scalar(0.40263205597517354) -
-                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
-                       t78 * Scalar(0.015362473534819262)) +
-                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
-                       t36 * Scalar(0.011855242163588823))) -
-                     t73 * Scalar(0.13996079574310688);
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r4 = Scalar(0.372123081) * r1;
-  const Vec r5 = Scalar(0.924226165) * r0;
-  const Vec r6 = -s2 * r5;
-  const Vec r7 = -r6 * Scalar(0.02569825536155428);
-  const Vec r8 = c2 * r5;
-  const Vec r9 = r8 * Scalar(0.7469110106831914);
-  const Vec r10 = Scalar(0.0070992) * r1;
-  const Vec r11 = -Scalar(0.004704) * r0;
-  const Vec r12 = r8 * Scalar(0.02569825536155428);
+  const Vec r4 = Scalar(0.372123081)*r1;
+  const Vec r5 = Scalar(0.924226165)*r0;
+  const Vec r6 = -s2*r5;
+  const Vec r7 = -r6*Scalar(0.02569825536155428);
+  const Vec r8 = c2*r5;
+  const Vec r9 = r8*Scalar(0.7469110106831914);
+  const Vec r10 = Scalar(0.0070992)*r1;
+  const Vec r11 = -Scalar(0.004704)*r0;
+  const Vec r12 = r8*Scalar(0.02569825536155428);
   const Vec r13 = -(r9 + r10);
-  const Scalar t89 = t0 * Scalar(2);
-  const Vec r14 = -(r6 * Scalar(0.1582435182410141) + r8 * Scalar(0.015362473534819262));
-  const Vec r15 = -s23 * r11;
-  const Vec r16 = r15 * Scalar(79.10779783163265);
-  const Vec r17 = c23 * r11;
-  const Vec r18 = r4 - r6 * Scalar(0.13996079574310688);
-  const Vec r19 = -r8 * Scalar(0.13996079574310688);
-  const Vec r20 = Scalar(0.372123081) * r2 + r4;
-  const Vec r21 = -r20 * Scalar(0.012640978859357558);
-  const Vec r22 = r20 * Scalar(0.028683086443649003);
-  const Vec r23 = r18 * c3 - r19 * s3;
-  const Vec r24 = r18 * s3 + r19 * c3;
-  const Vec r25 = r15 * Scalar(0.26516326530612244) + r17 * Scalar(0.012428571428571428) +
-                  r8 * Scalar(0.0013455407854634802);
-  const Vec r26 = -(r24 * Scalar(0.003341862043757506) + r20 * Scalar(0.0033519232310129134));
-  const Vec r27 = r17 * Scalar(0.06377551020408163) - Scalar(0.0003) * r3;
-  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
-  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
-  const Vec r28 = r15 * s4 - c4 * r21;
-  const Scalar t92 = t26 * Scalar(0.2763605442176871);
-  const Scalar t93 = t24 * Scalar(0.2763605442176871);
-  const Vec r29 = r16 * c4 - s4 * r20;
-  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
-  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
-  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
-  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
-  const Vec r30 = r29 * Scalar(0.0008061848762345381);
-  const Vec r31 = r23 * Scalar(0.003341862043757506) - r20 * Scalar(0.0001571093086805868);
-  const Vec r32 = r26 * c4 - r25 * s4;
-  const Vec r33 = -r28 * Scalar(0.051479591836734694);
-  const Vec r34 = -Scalar(0.00024216) * r0;
-  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
-  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
-  const Vec r35 = r30 * s5 + r27 * c5;
-  const Scalar t100 = t40 * Scalar(1.3333333333333333);
-  const Scalar t101 = t38 * Scalar(1.3333333333333333);
-  const Vec r36 = r29 * t97 + r27 * t91;
-  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
-  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
-  const Vec r37 = -r35 * Scalar(0.13333333333333333);
-  const Vec r38 = Scalar(4e-05) * r1;
-  const Vec r39 = r36 * t103 + t99 * r33;
-  const Vec r40 = t99 * r34;
-  const Vec r41 = -r33 * Scalar(0.24142715559960357);
-  const Vec r42 = -r34 * Scalar(0.24142715559960357);
-  const Vec r43 = r36 * Scalar(0.09104273078360534);
-  const Vec r44 = r26 * s4 + r25 * c4;
+  const Scalar t89 = t0*Scalar(2);
+  const Vec r14 = -(r6*Scalar(0.1582435182410141) + r8*Scalar(0.015362473534819262));
+  const Vec r15 = -s23*r11;
+  const Vec r16 = r15*Scalar(79.10779783163265);
+  const Vec r17 = c23*r11;
+  const Vec r18 = r4 - r6*Scalar(0.13996079574310688);
+  const Vec r19 = -r8*Scalar(0.13996079574310688);
+  const Vec r20 = Scalar(0.372123081)*r2 + r4;
+  const Vec r21 = -r20*Scalar(0.012640978859357558);
+  const Vec r22 = r20*Scalar(0.028683086443649003);
+  const Vec r23 = r18*c3 - r19*s3;
+  const Vec r24 = r18*s3 + r19*c3;
+  const Vec r25 = r15*Scalar(0.26516326530612244) + r17*Scalar(0.012428571428571428)
+      + r8*Scalar(0.0013455407854634802);
+  const Vec r26 = -(r24*Scalar(0.003341862043757506) + r20*Scalar(0.0033519232310129134));
+  const Vec r27 = r17*Scalar(0.06377551020408163) - Scalar(0.0003)*r3;
+  const Scalar t90 = -t57*Scalar(2.1405333333333334);
+  const Scalar t91 = -s5*Scalar(2.1405333333333334);
+  const Vec r28 = r15*s4 - c4*r21;
+  const Scalar t92 = t26*Scalar(0.2763605442176871);
+  const Scalar t93 = t24*Scalar(0.2763605442176871);
+  const Vec r29 = r16*c4 - s4*r20;
+  const Scalar t94 = t57*Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26*Scalar(0.00429965267325087);
+  const Scalar t96 = -t25*Scalar(0.00429965267325087);
+  const Scalar t97 = c5*Scalar(0.0017256656004092366);
+  const Vec r30 = r29*Scalar(0.0008061848762345381);
+  const Vec r31 = r23*Scalar(0.003341862043757506) - r20*Scalar(0.0001571093086805868);
+  const Vec r32 = r26*c4 - r25*s4;
+  const Vec r33 = -r28*Scalar(0.051479591836734694);
+  const Vec r34 = -Scalar(0.00024216)*r0;
+  const Scalar t98 = -t55*Scalar(0.16518004625041294);
+  const Scalar t99 = -t38*Scalar(0.16518004625041294);
+  const Vec r35 = r30*s5 + r27*c5;
+  const Scalar t100 = t40*Scalar(1.3333333333333333);
+  const Scalar t101 = t38*Scalar(1.3333333333333333);
+  const Vec r36 = r29*t97 + r27*t91;
+  const Scalar t102 = -t55*Scalar(0.062289772019434406);
+  const Scalar t103 = -t40*Scalar(0.062289772019434406);
+  const Vec r37 = -r35*Scalar(0.13333333333333333);
+  const Vec r38 = Scalar(4e-05)*r1;
+  const Vec r39 = r36*t103 + t99*r33;
+  const Vec r40 = t99*r34;
+  const Vec r41 = -r33*Scalar(0.24142715559960357);
+  const Vec r42 = -r34*Scalar(0.24142715559960357);
+  const Vec r43 = r36*Scalar(0.09104273078360534);
+  const Vec r44 = r26*s4 + r25*c4;
   const Vec r45 = r44 + r36;
-  const Vec r46 = r32 * s5 + r31 * c5;
-  const Scalar t104 = t38 * Scalar(2);
-  const Scalar t105 = t40 * Scalar(2);
-  const Vec r47 = r32 * c5 - r31 * s5;
+  const Vec r46 = r32*s5 + r31*c5;
+  const Scalar t104 = t38*Scalar(2);
+  const Scalar t105 = t40*Scalar(2);
+  const Vec r47 = r32*c5 - r31*s5;
   const Vec r48 = r47 + r33;
-  const Vec r49 = r41 * c5;
-  const Vec r50 = c5 * r42;
-  const Vec r51 = r41 * s5;
-  const Vec r52 = s5 * r42;
-  const Vec r53 = -(r23 * Scalar(0.029444357416787054) + r51);
+  const Vec r49 = r41*c5;
+  const Vec r50 = c5*r42;
+  const Vec r51 = r41*s5;
+  const Vec r52 = s5*r42;
+  const Vec r53 = -(r23*Scalar(0.029444357416787054) + r51);
   const Vec r54 = -r52;
-  const Vec r55 = r51 * Scalar(21.334975369458128) + r23;
-  const Vec r56 = r52 * Scalar(21.334975369458128);
+  const Vec r55 = r51*Scalar(21.334975369458128) + r23;
+  const Vec r56 = r52*Scalar(21.334975369458128);
   const Vec r57 = r55 - r22;
-  const Scalar t106 = t17 * Scalar(2);
-  const Vec r58 = -(r47 + r33 * Scalar(2.6518004625041294));
-  const Vec r59 = -r34 * Scalar(2.6518004625041294);
-  const Vec r60 = r44 + r36 * Scalar(0.3771022798056559);
-  const Vec r61 = r45 * t39 + (r35 * t101 + t102 * r36) + r46 * t105;
-  const Vec r62 = r45 * t40 + r39 + r60 * qd[4] + r48 * t38;
-  const Vec r63 = r40 + t38 * r34;
-  const Vec r64 = r46 * t104 + (r35 * t100 + t98 * r33 - r37 * qd[4]) + r48 * t39;
-  const Vec r65 = t98 * r34 + (t39 * r34 - r38 * qd[4]);
-  const Vec r66 = r43 * c4 + r49 * s4;
-  const Vec r67 = r50 * s4;
-  const Vec r68 = -(r66 + (r15 * Scalar(2.2690558035714288) + r8 * Scalar(0.011855242163588823)));
+  const Scalar t106 = t17*Scalar(2);
+  const Vec r58 = -(r47 + r33*Scalar(2.6518004625041294));
+  const Vec r59 = -r34*Scalar(2.6518004625041294);
+  const Vec r60 = r44 + r36*Scalar(0.3771022798056559);
+  const Vec r61 = r45*t39 + (r35*t101 + t102*r36) + r46*t105;
+  const Vec r62 = r45*t40 + r39 + r60*qd[4] + r48*t38;
+  const Vec r63 = r40 + t38*r34;
+  const Vec r64 = r46*t104 + (r35*t100 + t98*r33 - r37*qd[4]) + r48*t39;
+  const Vec r65 = t98*r34 + (t39*r34 - r38*qd[4]);
+  const Vec r66 = r43*c4 + r49*s4;
+  const Vec r67 = r50*s4;
+  const Vec r68 = -(r66 + (r15*Scalar(2.2690558035714288) + r8*Scalar(0.011855242163588823)));
   const Vec r69 = -r67;
-  const Vec r70 = r66 * Scalar(21.334975369458128) +
-                  (r17 * Scalar(2.2690558035714288) + r8 * Scalar(0.40263205597517354));
-  const Vec r71 = r67 * Scalar(21.334975369458128);
-  const Vec r72 = r49 * c4 - r43 * s4;
-  const Vec r73 = r50 * c4;
-  const Vec r74 = r72 + r24 * Scalar(0.029444357416787054);
+  const Vec r70 = r66*Scalar(21.334975369458128)
+      + (r17*Scalar(2.2690558035714288) + r8*Scalar(0.40263205597517354));
+  const Vec r71 = r67*Scalar(21.334975369458128);
+  const Vec r72 = r49*c4 - r43*s4;
+  const Vec r73 = r50*c4;
+  const Vec r74 = r72 + r24*Scalar(0.029444357416787054);
   const Vec r75 = r74 + (r55 + r15);
   const Vec r76 = r56 + r73;
-  const Scalar t107 = t2 * Scalar(2);
+  const Scalar t107 = t2*Scalar(2);
   const Vec r77 = r74 + (r22 - r15);
-  const Scalar t108 = t18 * Scalar(2);
-  const Vec r78 = r72 * Scalar(21.334975369458128) + (r24 + r17);
-  const Vec r79 = r73 * Scalar(21.334975369458128);
-  const Vec r80 = r53 - r20 * Scalar(0.805042845487996) - r78;
+  const Scalar t108 = t18*Scalar(2);
+  const Vec r78 = r72*Scalar(21.334975369458128) + (r24 + r17);
+  const Vec r79 = r73*Scalar(21.334975369458128);
+  const Vec r80 = r53 - r20*Scalar(0.805042845487996) - r78;
   const Vec r81 = r54 - r79;
-  const Vec r82 = r60 * s5 + (r37 * c5 - r27 * Scalar(5.333333333333333));
-  const Vec r83 = c5 * r38;
-  const Vec r84 = r60 * c5 + (r30 - r37 * s5);
-  const Vec r85 = -s5 * r38;
-  const Vec r86 = r62 * c5 + (r29 * t96 + t93 * r28) + r64 * s5;
-  const Vec r87 = r65 * s5 + r63 * c5;
-  const Vec r88 = r61 + (r29 * t95 - r27 * t24) - r84 * qd[3];
-  const Vec r89 = -r85 * qd[3];
-  const Vec r90 = r58 * qd[3] + (r28 * t92 - r27 * t25) - r62 * s5 + r64 * c5;
-  const Vec r91 = r59 * qd[3] - r63 * s5 + r65 * c5;
+  const Vec r82 = r60*s5 + (r37*c5 - r27*Scalar(5.333333333333333));
+  const Vec r83 = c5*r38;
+  const Vec r84 = r60*c5 + (r30 - r37*s5);
+  const Vec r85 = -s5*r38;
+  const Vec r86 = r62*c5 + (r29*t96 + t93*r28) + r64*s5;
+  const Vec r87 = r65*s5 + r63*c5;
+  const Vec r88 = r61 + (r29*t95 - r27*t24) - r84*qd[3];
+  const Vec r89 = -r85*qd[3];
+  const Vec r90 = r58*qd[3] + (r28*t92 - r27*t25) - r62*s5 + r64*c5;
+  const Vec r91 = r59*qd[3] - r63*s5 + r65*c5;
   const Vec r92 = r82 + r68;
   const Vec r93 = r69 + r83;
   const Vec r94 = r92 + r21;
-  const Vec r95 = r17 * Scalar(2.8763233418367347) - r68 - r92;
+  const Vec r95 = r17*Scalar(2.8763233418367347) - r68 - r92;
   const Vec r96 = -(r93 + r69);
-  const Vec r97 = r58 * s4 + (r70 + r15 * Scalar(63.68516666666667)) + r84 * c4;
-  const Vec r98 = r71 + (r85 * c4 + s4 * r59);
-  const Vec r99 = r97 + (r70 + r15 * Scalar(66.5614900085034));
+  const Vec r97 = r58*s4 + (r70 + r15*Scalar(63.68516666666667)) + r84*c4;
+  const Vec r98 = r71 + (r85*c4 + s4*r59);
+  const Vec r99 = r97 + (r70 + r15*Scalar(66.5614900085034));
   const Vec r100 = r98 + r71;
-  const Vec r101 = r86 + (r80 * t17 + r77 * t108) + r99 * t2;
-  const Vec r102 = r87 + (r100 * t2 + (r81 * t17 + r73 * t108));
-  const Vec r103 = r90 * c4 + (r88 * s4 + (r95 * t2 + (r80 * t18 + r57 * t106)));
-  const Vec r104 = r91 * c4 + (r81 * t18 + (r56 * t106 + r89 * s4) + r96 * t2);
-  const Vec r105 = r66 * Scalar(21.27093596059113) + (r16 + r17 * Scalar(2.329278273809524));
-  const Vec r106 = r67 * Scalar(21.27093596059113);
-  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
-  const Vec r107 = r105 + r6 * Scalar(0.007681236767409631);
-  const Vec r108 = -(r107 * Scalar(2) + r8 * Scalar(3.624627099796509));
-  const Vec r109 = -r106 * Scalar(2);
-  const Vec r110 = r51 * Scalar(21.27093596059113) - r20 * Scalar(0.029444357416787054);
-  const Vec r111 = r52 * Scalar(21.27093596059113);
-  const Vec r112 = -(r72 * Scalar(21.27093596059113) + r20);
-  const Vec r113 = -r73 * Scalar(21.27093596059113);
-  const Vec r114 = r112 * c3 + r110 * s3;
-  const Vec r115 = r113 * c3 + r111 * s3;
+  const Vec r101 = r86 + (r80*t17 + r77*t108) + r99*t2;
+  const Vec r102 = r87 + (r100*t2 + (r81*t17 + r73*t108));
+  const Vec r103 = r90*c4 + (r88*s4 + (r95*t2 + (r80*t18 + r57*t106)));
+  const Vec r104 = r91*c4 + (r81*t18 + (r56*t106 + r89*s4) + r96*t2);
+  const Vec r105 = r66*Scalar(21.27093596059113) + (r16 + r17*Scalar(2.329278273809524));
+  const Vec r106 = r67*Scalar(21.27093596059113);
+  const Scalar t109 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r107 = r105 + r6*Scalar(0.007681236767409631);
+  const Vec r108 = -(r107*Scalar(2) + r8*Scalar(3.624627099796509));
+  const Vec r109 = -r106*Scalar(2);
+  const Vec r110 = r51*Scalar(21.27093596059113) - r20*Scalar(0.029444357416787054);
+  const Vec r111 = r52*Scalar(21.27093596059113);
+  const Vec r112 = -(r72*Scalar(21.27093596059113) + r20);
+  const Vec r113 = -r73*Scalar(21.27093596059113);
+  const Vec r114 = r112*c3 + r110*s3;
+  const Vec r115 = r113*c3 + r111*s3;
   const Vec r116 = r114 + (r9 - r7);
-  const Scalar t110 = Scalar(2) * qd[1];
-  const Vec r117 = r114 * Scalar(0.3476146364057434) + (r107 + Scalar(0.023751) * r1);
-  const Vec r118 = r115 * Scalar(0.3476146364057434) + r106;
+  const Scalar t110 = Scalar(2)*qd[1];
+  const Vec r117 = r114*Scalar(0.3476146364057434) + (r107 + Scalar(0.023751)*r1);
+  const Vec r118 = r115*Scalar(0.3476146364057434) + r106;
   const Vec r119 = r114 + (r7 + r10);
-  const Scalar t111 = t1 * Scalar(2);
-  const Vec r120 = r110 * c3 - r112 * s3;
-  const Vec r121 = r111 * c3 - r113 * s3;
-  const Vec r122 = r120 - r6 * Scalar(0.7469110106831914);
-  const Vec r123 = r122 + (Scalar(1.601861202) * r1 - r12);
-  const Vec r124 = r120 * Scalar(0.3476146364057434) +
-                   (r6 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
-                    r8 * Scalar(0.007681236767409631));
-  const Vec r125 = r121 * Scalar(0.3476146364057434);
-  const Vec r126 = r88 * c4 + (r95 * t17 + r75 * t107) + r99 * t18 - r90 * s4;
-  const Vec r127 = r100 * t18 + (r76 * t107 + r89 * c4 + r96 * t17) - r91 * s4;
-  const Vec r128 = r119 * t111 + r14 * qd[1] + r123 * t0;
-  const Vec r129 = r115 * t111 + r121 * t0;
-  const Vec r130 = r108 * qd[1] + r13 * t89 + r123 * t1;
-  const Vec r131 = r121 * t1 + r109 * qd[1];
-  const Vec r132 = r128 * qd[0] +
-                   (r117 * qdd[0] - (r120 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
-                   t84 * r5;
-  const Vec r133 = r118 * qdd[0] - r121 * Scalar(22.71885132005558) + r129 * qd[0];
-  const Vec r134 = r101 * qd[0] + (t75 * r11 + r94 * qdd[0]);
-  const Vec r135 = r102 * qd[0] + r93 * qdd[0];
-  const Vec r136 = r112 * t11 + r110 * t7 + t69 * r18 + t68 * r19;
-  const Vec r137 = t11 * r113 + t7 * r111;
-  const Vec r138 = r88 * t2 +
-                   (r58 * t3 + (t34 * r49 + r43 * t37 + t52 * r25 + t60 * r26) + r84 * t20) +
-                   t63 * r16 - t64 * r21 + r90 * t17;
-  const Vec r139 = r91 * t17 + (t34 * r50 + (r89 * t2 + r59 * t3 + t20 * r85));
-  const Vec r140 =
-      r62 * t26 + r64 * t24 +
-      (t94 * r29 + (r32 * t49 + (r37 * t28 + r31 * t50) + r60 * t27 + (t47 * r41 + t58 * r27)));
-  const Vec r141 = r63 * t26 + t28 * r38 + r65 * t24 + t47 * r42;
-  const Vec r142 = r101 * c23 + r103 * s23 + (r128 * c2 + r105 * t109 + r130 * s2);
-  const Vec r143 = r102 * c23 + (r129 * c2 + r106 * t109 + r131 * s2) + r104 * s23;
-  const Vec r144 = r126 + (r108 * t0 + r14 * t1 + r116 * t110);
-  const Vec r145 = r127 + (r115 * t110 + r109 * t0);
-  const Vec r146 = r86 + (r58 * t24 - r84 * t25);
-  const Vec r147 = r87 + (t24 * r59 - t25 * r85);
-  const Vec r148 = r61 + (r60 * t39 - r37 * t38);
-  const Vec r149 = -t38 * r38;
-  const Vec r150 = r130 * qd[0] +
-                   (r124 * qdd[0] + (r114 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
-                   t86 * r5;
-  const Vec r151 = r125 * qdd[0] + r115 * Scalar(22.71885132005558) + r131 * qd[0];
-  const Vec r152 = r103 * qd[0] + r97 * qdd[0] - t77 * r11;
-  const Vec r153 = r104 * qd[0] + r98 * qdd[0];
-  const Vec r154 = r110 * t11 - r112 * t7 - t69 * r19 + t68 * r18;
-  const Vec r155 = t11 * r111 - t7 * r113;
-  const Vec r156 = r88 * t17 +
-                   (r58 * t20 + (t37 * r49 - t34 * r43 + t52 * r26 - t60 * r25) - r84 * t3) -
-                   t63 * r20 + t64 * r15 - r90 * t2;
-  const Vec r157 = t37 * r50 + (r89 * t17 - r85 * t3 + t20 * r59) - r91 * t2;
-  const Vec r158 =
-      r64 * t26 - r62 * t24 +
-      (t90 * r27 + (r32 * t50 + t46 * r41 - (r37 * t27 + r31 * t49) + (r60 * t28 + t58 * r30)));
-  const Vec r159 = t46 * r42 - (r63 * t24 + t27 * r38) + r65 * t26;
-  const Vec r160 = r152 * c23 - r134 * s23;
-  const Vec r161 = r153 * c23 - r135 * s23;
-  const Vec r162 = r160 + (r150 * c2 - r132 * s2);
-  const Vec r163 = r161 + (r151 * c2 - r133 * s2);
-  const Vec r164 = r160 + (r154 * c3 - r136 * s3);
-  const Vec r165 = r161 + (r155 * c3 - r137 * s3);
-  const Vec r166 = r156 * c4 - r138 * s4;
-  const Vec r167 = r157 * c4 - r139 * s4;
-  const Vec r168 = r158 * c5 - r140 * s5;
-  const Vec r169 = r159 * c5 - r141 * s5;
+  const Scalar t111 = t1*Scalar(2);
+  const Vec r120 = r110*c3 - r112*s3;
+  const Vec r121 = r111*c3 - r113*s3;
+  const Vec r122 = r120 - r6*Scalar(0.7469110106831914);
+  const Vec r123 = r122 + (Scalar(1.601861202)*r1 - r12);
+  const Vec r124 = r120*Scalar(0.3476146364057434)
+      + (r6*Scalar(1.7331917907777477) + Scalar(0.690314699)*r1 - r8*Scalar(0.007681236767409631));
+  const Vec r125 = r121*Scalar(0.3476146364057434);
+  const Vec r126 = r88*c4 + (r95*t17 + r75*t107) + r99*t18 - r90*s4;
+  const Vec r127 = r100*t18 + (r76*t107 + r89*c4 + r96*t17) - r91*s4;
+  const Vec r128 = r119*t111 + r14*qd[1] + r123*t0;
+  const Vec r129 = r115*t111 + r121*t0;
+  const Vec r130 = r108*qd[1] + r13*t89 + r123*t1;
+  const Vec r131 = r121*t1 + r109*qd[1];
+  const Vec r132 = r128*qd[0]
+      + (r117*qdd[0] - (r120*Scalar(22.71885132005558) + Scalar(37.2347379)*r1)) + t84*r5;
+  const Vec r133 = r118*qdd[0] - r121*Scalar(22.71885132005558) + r129*qd[0];
+  const Vec r134 = r101*qd[0] + (t75*r11 + r94*qdd[0]);
+  const Vec r135 = r102*qd[0] + r93*qdd[0];
+  const Vec r136 = r112*t11 + r110*t7 + t69*r18 + t68*r19;
+  const Vec r137 = t11*r113 + t7*r111;
+  const Vec r138 = r88*t2 + (r58*t3 + (t34*r49 + r43*t37 + t52*r25 + t60*r26) + r84*t20) + t63*r16
+      - t64*r21 + r90*t17;
+  const Vec r139 = r91*t17 + (t34*r50 + (r89*t2 + r59*t3 + t20*r85));
+  const Vec r140 = r62*t26 + r64*t24
+      + (t94*r29 + (r32*t49 + (r37*t28 + r31*t50) + r60*t27 + (t47*r41 + t58*r27)));
+  const Vec r141 = r63*t26 + t28*r38 + r65*t24 + t47*r42;
+  const Vec r142 = r101*c23 + r103*s23 + (r128*c2 + r105*t109 + r130*s2);
+  const Vec r143 = r102*c23 + (r129*c2 + r106*t109 + r131*s2) + r104*s23;
+  const Vec r144 = r126 + (r108*t0 + r14*t1 + r116*t110);
+  const Vec r145 = r127 + (r115*t110 + r109*t0);
+  const Vec r146 = r86 + (r58*t24 - r84*t25);
+  const Vec r147 = r87 + (t24*r59 - t25*r85);
+  const Vec r148 = r61 + (r60*t39 - r37*t38);
+  const Vec r149 = -t38*r38;
+  const Vec r150 = r130*qd[0]
+      + (r124*qdd[0] + (r114*Scalar(22.71885132005558) + Scalar(1.024164)*r1)) - t86*r5;
+  const Vec r151 = r125*qdd[0] + r115*Scalar(22.71885132005558) + r131*qd[0];
+  const Vec r152 = r103*qd[0] + r97*qdd[0] - t77*r11;
+  const Vec r153 = r104*qd[0] + r98*qdd[0];
+  const Vec r154 = r110*t11 - r112*t7 - t69*r19 + t68*r18;
+  const Vec r155 = t11*r111 - t7*r113;
+  const Vec r156 = r88*t17 + (r58*t20 + (t37*r49 - t34*r43 + t52*r26 - t60*r25) - r84*t3) - t63*r20
+      + t64*r15 - r90*t2;
+  const Vec r157 = t37*r50 + (r89*t17 - r85*t3 + t20*r59) - r91*t2;
+  const Vec r158 = r64*t26 - r62*t24
+      + (t90*r27 + (r32*t50 + t46*r41 - (r37*t27 + r31*t49) + (r60*t28 + t58*r30)));
+  const Vec r159 = t46*r42 - (r63*t24 + t27*r38) + r65*t26;
+  const Vec r160 = r152*c23 - r134*s23;
+  const Vec r161 = r153*c23 - r135*s23;
+  const Vec r162 = r160 + (r150*c2 - r132*s2);
+  const Vec r163 = r161 + (r151*c2 - r133*s2);
+  const Vec r164 = r160 + (r154*c3 - r136*s3);
+  const Vec r165 = r161 + (r155*c3 - r137*s3);
+  const Vec r166 = r156*c4 - r138*s4;
+  const Vec r167 = r157*c4 - r139*s4;
+  const Vec r168 = r158*c5 - r140*s5;
+  const Vec r169 = r159*c5 - r141*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r162[0];
   dtau_dq[2] = r164[0];
@@ -5586,416 +5493,396 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r147[1];
   dtau_dqd[34] = r149[1];
   dtau_dqd[35] = r40[1];
-#else
+  #else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
   // Link 3, outward
   const Scalar t2 = qd[1] + qd[2];
   const Scalar t3 = qdd[1] + qdd[2];
-  const Scalar t4 = s2 * qdd[0];
-  const Scalar t5 = t0 * t1;
+  const Scalar t4 = s2*qdd[0];
+  const Scalar t5 = t0*t1;
   const Scalar t6 = t5 + qdd[1];
-  const Scalar t7 = t4 * Scalar(0.3476146364057434) - c2 * Scalar(22.71885132005558) + t6;
-  const Scalar t8 = (t1 * t1);
-  const Scalar t9 = c2 * qdd[0];
-  const Scalar t10 = (qd[1] * qd[1]);
-  const Scalar t11 = s2 * Scalar(22.71885132005558) + t10 + t8 + t9 * Scalar(0.3476146364057434);
-  const Scalar t12 = t11 * c3 - t7 * s3;
-  const Scalar t13 = t11 * s3 + t7 * c3;
-  const Scalar t14 = t0 * qd[1];
-  const Scalar t15 = t9 - t14 * Scalar(2);
-  const Scalar t16 = t15 - (qd[0] * qd[0]) * Scalar(0.3476146364057434);
-  const Scalar t17 = s23 * qd[0];
-  const Scalar t18 = c23 * qd[0];
-  const Scalar t19 = t18 * t2;
-  const Scalar t20 = t19 + s23 * qdd[0];
-  const Scalar t21 = t17 * t2;
-  const Scalar t22 = c23 * qdd[0];
+  const Scalar t7 = t4*Scalar(0.3476146364057434) - c2*Scalar(22.71885132005558) + t6;
+  const Scalar t8 = (t1*t1);
+  const Scalar t9 = c2*qdd[0];
+  const Scalar t10 = (qd[1]*qd[1]);
+  const Scalar t11 = s2*Scalar(22.71885132005558) + t10 + t8 + t9*Scalar(0.3476146364057434);
+  const Scalar t12 = t11*c3 - t7*s3;
+  const Scalar t13 = t11*s3 + t7*c3;
+  const Scalar t14 = t0*qd[1];
+  const Scalar t15 = t9 - t14*Scalar(2);
+  const Scalar t16 = t15 - (qd[0]*qd[0])*Scalar(0.3476146364057434);
+  const Scalar t17 = s23*qd[0];
+  const Scalar t18 = c23*qd[0];
+  const Scalar t19 = t18*t2;
+  const Scalar t20 = t19 + s23*qdd[0];
+  const Scalar t21 = t17*t2;
+  const Scalar t22 = c23*qdd[0];
   const Scalar t23 = t22 - t21;
   // Link 4, outward
-  const Scalar t24 = t17 * c4 - s4 * t2;
-  const Scalar t25 = t17 * s4 + c4 * t2;
+  const Scalar t24 = t17*c4 - s4*t2;
+  const Scalar t25 = t17*s4 + c4*t2;
   const Scalar t26 = t18 + qd[3];
-  const Scalar t27 = t20 * c4 - s4 * t3 - t25 * qd[3];
+  const Scalar t27 = t20*c4 - s4*t3 - t25*qd[3];
   const Scalar t28 = t23 + qdd[3];
-  const Scalar t29 = t17 * t18;
+  const Scalar t29 = t17*t18;
   const Scalar t30 = t3 - t29;
-  const Scalar t31 = (t18 * t18);
-  const Scalar t32 = (t2 * t2);
+  const Scalar t31 = (t18*t18);
+  const Scalar t32 = (t2*t2);
   const Scalar t33 = t31 + t32;
-  const Scalar t34 = t30 * Scalar(21.334975369458128) + t33 - t12 * Scalar(21.27093596059113);
+  const Scalar t34 = t30*Scalar(21.334975369458128) + t33 - t12*Scalar(21.27093596059113);
   const Scalar t35 = t20 + t19;
   const Scalar t36 = t23 - t21;
-  const Scalar t37 = t16 * Scalar(21.27093596059113) + (t35 * Scalar(21.334975369458128) - t36);
+  const Scalar t37 = t16*Scalar(21.27093596059113) + (t35*Scalar(21.334975369458128) - t36);
   // Link 5, outward
-  const Scalar t38 = t24 * c5 + t26 * s5;
-  const Scalar t39 = t26 * c5 - t24 * s5;
+  const Scalar t38 = t24*c5 + t26*s5;
+  const Scalar t39 = t26*c5 - t24*s5;
   const Scalar t40 = t25 + qd[4];
-  const Scalar t41 = t27 * c5 + (t39 * qd[4] + t28 * s5);
-  const Scalar t42 = t20 * s4 + (c4 * t3 + qdd[4]) + t24 * qd[3];
-  const Scalar t43 = (t17 * t17);
+  const Scalar t41 = t27*c5 + (t39*qd[4] + t28*s5);
+  const Scalar t42 = t20*s4 + (c4*t3 + qdd[4]) + t24*qd[3];
+  const Scalar t43 = (t17*t17);
   const Scalar t44 = t43 + t32;
   const Scalar t45 = t29 + t3;
-  const Scalar t46 = t13 * Scalar(21.27093596059113) + (t44 * Scalar(21.334975369458128) - t45);
-  const Scalar t47 = t34 * c4 + t37 * s4;
-  const Scalar t48 = t38 * t39;
+  const Scalar t46 = t13*Scalar(21.27093596059113) + (t44*Scalar(21.334975369458128) - t45);
+  const Scalar t47 = t34*c4 + t37*s4;
+  const Scalar t48 = t38*t39;
   const Scalar t49 = t48 - t42;
-  const Scalar t50 = (t38 * t38) + (t40 * t40);
-  const Scalar t51 = t39 * t40;
+  const Scalar t50 = (t38*t38) + (t40*t40);
+  const Scalar t51 = t39*t40;
   const Scalar t52 = t41 + t51;
-  const Scalar t53 = t37 * c4 - t34 * s4;
-  const Scalar t54 = t47 * c5 + t46 * s5;
+  const Scalar t53 = t37*c4 - t34*s4;
+  const Scalar t54 = t47*c5 + t46*s5;
   // Link 6, outward
   const Scalar t55 = t39 + qd[5];
-  const Scalar t56 = t28 * c5 + qdd[5] - t38 * qd[4] - t27 * s5;
+  const Scalar t56 = t28*c5 + qdd[5] - t38*qd[4] - t27*s5;
   // Link 5, inward
-  const Scalar t57 =
-      t53 * Scalar(0.09104273078360534) +
-      (t41 * Scalar(0.3771022798056559) + (t51 - t55 * (t40 * Scalar(0.062289772019434406))));
-  const Scalar t58 = t38 * (t40 * Scalar(1.3333333333333333)) - t56 * Scalar(0.13333333333333333);
-  const Scalar t59 = t48 - t38 * Scalar(0.16518004625041294) * t55 -
-                     t42 * Scalar(2.6518004625041294) - t54 * Scalar(0.24142715559960357);
-  const Scalar t60 = t49 * c5 + t50 * s5;
-  const Scalar t61 = t50 * c5 - t49 * s5;
+  const Scalar t57 = t53*Scalar(0.09104273078360534)
+      + (t41*Scalar(0.3771022798056559) + (t51 - t55*(t40*Scalar(0.062289772019434406))));
+  const Scalar t58 = t38*(t40*Scalar(1.3333333333333333)) - t56*Scalar(0.13333333333333333);
+  const Scalar t59 = t48 - t38*Scalar(0.16518004625041294)*t55 - t42*Scalar(2.6518004625041294)
+      - t54*Scalar(0.24142715559960357);
+  const Scalar t60 = t49*c5 + t50*s5;
+  const Scalar t61 = t50*c5 - t49*s5;
   // Link 4, inward
-  const Scalar t62 = t58 * s5 + t27;
-  const Scalar t63 = t57 * (c5 * Scalar(0.0017256656004092366)) -
-                     t25 * (t26 * Scalar(0.00429965267325087)) +
-                     t62 * Scalar(0.0008061848762345381);
-  const Scalar t64 = t24 * (t26 * Scalar(0.2763605442176871)) - t59 * Scalar(0.051479591836734694);
-  const Scalar t65 = t58 * c5 - (t28 * Scalar(5.333333333333333) + t24 * t25) -
-                     t57 * (s5 * Scalar(2.1405333333333334));
-  const Scalar t66 = t52 * s4 + t60 * c4;
-  const Scalar t67 = t52 * c4 - t60 * s4;
+  const Scalar t62 = t58*s5 + t27;
+  const Scalar t63 = t57*(c5*Scalar(0.0017256656004092366)) - t25*(t26*Scalar(0.00429965267325087))
+      + t62*Scalar(0.0008061848762345381);
+  const Scalar t64 = t24*(t26*Scalar(0.2763605442176871)) - t59*Scalar(0.051479591836734694);
+  const Scalar t65 = t58*c5 - (t28*Scalar(5.333333333333333) + t24*t25)
+      - t57*(s5*Scalar(2.1405333333333334));
+  const Scalar t66 = t52*s4 + t60*c4;
+  const Scalar t67 = t52*c4 - t60*s4;
   // Link 3, inward
-  const Scalar t68 = t33 * Scalar(0.029444357416787054) + t30 - t66 * Scalar(0.003341862043757506);
-  const Scalar t69 =
-      t61 * Scalar(0.003341862043757506) + (t44 - t45 * Scalar(0.029444357416787054));
-  const Scalar t73 = t68 * c3 - t69 * s3;
-  const Scalar t74 = t68 * s3 + t69 * c3;
-  const Scalar t75 =
-      t65 * Scalar(0.06377551020408163) +
-      (t67 * Scalar(0.012428571428571428) +
-       (t16 * Scalar(2.329278273809524) +
-        (t35 * Scalar(2.2690558035714288) + (t21 * Scalar(2.8763233418367347) + t30))));
-  const Scalar t76 = t63 * c4 + t16;
-  const Scalar t77 = t64 * s4 +
-                     (t67 * Scalar(0.26516326530612244) +
-                      (t19 * Scalar(66.5614900085034) + (t32 - t31) +
-                       t20 * Scalar(63.68516666666667) - t36 * Scalar(2.2690558035714288))) +
-                     t76 * Scalar(79.10779783163265);
-  const Scalar t78 = t1 * qd[1];
-  const Scalar t79 = (t0 * t0);
+  const Scalar t68 = t33*Scalar(0.029444357416787054) + t30 - t66*Scalar(0.003341862043757506);
+  const Scalar t69 = t61*Scalar(0.003341862043757506) + (t44 - t45*Scalar(0.029444357416787054));
+  const Scalar t73 = t68*c3 - t69*s3;
+  const Scalar t74 = t68*s3 + t69*c3;
+  const Scalar t75 = t65*Scalar(0.06377551020408163)
+      + (t67*Scalar(0.012428571428571428) + (t16*Scalar(2.329278273809524) + (t35*Scalar(2.2690558035714288) + (t21*Scalar(2.8763233418367347) + t30))));
+  const Scalar t76 = t63*c4 + t16;
+  const Scalar t77 = t64*s4
+      + (t67*Scalar(0.26516326530612244) + (t19*Scalar(66.5614900085034) + (t32 - t31) + t20*Scalar(63.68516666666667) - t36*Scalar(2.2690558035714288)))
+      + t76*Scalar(79.10779783163265);
+  const Scalar t78 = t1*qd[1];
+  const Scalar t79 = (t0*t0);
   // Link 2, inward
   const Scalar t80 = qdd[1] - t5;
   const Scalar t83 = t10 - t79;
-  const Scalar t84 = t67 * Scalar(0.0013455407854634802) +
-                     (t35 * Scalar(0.40263205597517354) -
-                      (t14 * Scalar(3.624627099796509) + t4 * Scalar(0.007681236767409631) +
-                       t78 * Scalar(0.015362473534819262)) +
-                      (t80 * Scalar(0.02569825536155428) + t83 * Scalar(0.7469110106831914) -
-                       t36 * Scalar(0.011855242163588823))) -
-                     t73 * Scalar(0.13996079574310688);
+  const Scalar t84 = t67*Scalar(0.0013455407854634802)
+      + (t35*Scalar(0.40263205597517354) - (t14*Scalar(3.624627099796509) + t4*Scalar(0.007681236767409631) + t78*Scalar(0.015362473534819262)) + (t80*Scalar(0.02569825536155428) + t83*Scalar(0.7469110106831914) - t36*Scalar(0.011855242163588823)))
+      - t73*Scalar(0.13996079574310688);
   const Scalar t85 = t8 - t10;
   const Scalar t86 = t15*Scalar(0.007681236767409631) - t85*Scalar(0.02569825536155428)
       + (t4*Scalar(1.7331917907777477) - t78*Scalar(0.1582435182410141) - t6*Scalar(0.7469110106831914))
       - t74*Scalar(0.13996079574310688);
-  const Vec r2 = Scalar(0.372123081) * r1;
-  const Vec r3 = Scalar(0.924226165) * r0;
-  const Vec r4 = -s2 * r3;
-  const Vec r5 = -r4 * Scalar(0.02569825536155428);
-  const Vec r6 = c2 * r3;
-  const Vec r7 = r6 * Scalar(0.7469110106831914);
-  const Vec r8 = Scalar(0.0070992) * r1;
-  const Vec r9 = -Scalar(0.004704) * r0;
-  const Vec r10 = r6 * Scalar(0.02569825536155428);
+  const Vec r2 = Scalar(0.372123081)*r1;
+  const Vec r3 = Scalar(0.924226165)*r0;
+  const Vec r4 = -s2*r3;
+  const Vec r5 = -r4*Scalar(0.02569825536155428);
+  const Vec r6 = c2*r3;
+  const Vec r7 = r6*Scalar(0.7469110106831914);
+  const Vec r8 = Scalar(0.0070992)*r1;
+  const Vec r9 = -Scalar(0.004704)*r0;
+  const Vec r10 = r6*Scalar(0.02569825536155428);
   const Vec r11 = -(r7 + r8);
-  const Scalar t89 = t0 * Scalar(2);
-  const Vec r12 = -(r4 * Scalar(0.1582435182410141) + r6 * Scalar(0.015362473534819262));
-  const Vec r13 = -s23 * r9;
-  const Vec r14 = r13 * Scalar(79.10779783163265);
-  const Vec r15 = c23 * r9;
-  const Vec r16 = r2 - r4 * Scalar(0.13996079574310688);
-  const Vec r17 = -r6 * Scalar(0.13996079574310688);
-  const Vec r18 = Scalar(0.372123081) * r0;
-  const Vec r19 = -r2 * Scalar(0.012640978859357558);
-  const Vec r20 = -r18 * Scalar(0.012640978859357558);
-  const Vec r21 = r2 * Scalar(0.028683086443649003);
-  const Vec r22 = r18 * Scalar(0.028683086443649003);
-  const Vec r23 = r16 * c3 - r17 * s3;
-  const Vec r24 = r16 * s3 + r17 * c3;
-  const Vec r25 = r13 * Scalar(0.26516326530612244) + r15 * Scalar(0.012428571428571428) +
-                  r6 * Scalar(0.0013455407854634802);
-  const Vec r26 = -(r24 * Scalar(0.003341862043757506) + r2 * Scalar(0.0033519232310129134));
-  const Vec r27 = -r18 * Scalar(0.0033519232310129134);
-  const Vec r28 = r15 * Scalar(0.06377551020408163);
-  const Vec r29 = -Scalar(0.0003) * r1;
-  const Scalar t90 = -t57 * Scalar(2.1405333333333334);
-  const Scalar t91 = -s5 * Scalar(2.1405333333333334);
-  const Vec r30 = r13 * s4 - c4 * r19;
-  const Vec r31 = -c4 * r20;
-  const Scalar t92 = t26 * Scalar(0.2763605442176871);
-  const Scalar t93 = t24 * Scalar(0.2763605442176871);
-  const Vec r32 = r14 * c4 - s4 * r2;
-  const Vec r33 = -s4 * r18;
-  const Scalar t94 = t57 * Scalar(0.0017256656004092366);
-  const Scalar t95 = -t26 * Scalar(0.00429965267325087);
-  const Scalar t96 = -t25 * Scalar(0.00429965267325087);
-  const Scalar t97 = c5 * Scalar(0.0017256656004092366);
-  const Vec r34 = r32 * Scalar(0.0008061848762345381);
-  const Vec r35 = r33 * Scalar(0.0008061848762345381);
-  const Vec r36 = r23 * Scalar(0.003341862043757506) - r2 * Scalar(0.0001571093086805868);
-  const Vec r37 = -r18 * Scalar(0.0001571093086805868);
-  const Vec r38 = r26 * c4 - r25 * s4;
-  const Vec r39 = c4 * r27;
-  const Vec r40 = -r30 * Scalar(0.051479591836734694);
-  const Vec r41 = -r31 * Scalar(0.051479591836734694);
-  const Vec r42 = -Scalar(0.00024216) * r0;
-  const Scalar t98 = -t55 * Scalar(0.16518004625041294);
-  const Scalar t99 = -t38 * Scalar(0.16518004625041294);
-  const Vec r43 = r34 * s5 + r28 * c5;
-  const Vec r44 = r35 * s5 + c5 * r29;
-  const Scalar t100 = t40 * Scalar(1.3333333333333333);
-  const Scalar t101 = t38 * Scalar(1.3333333333333333);
-  const Vec r45 = r32 * t97 + r28 * t91;
-  const Vec r46 = r33 * t97 + t91 * r29;
-  const Scalar t102 = -t55 * Scalar(0.062289772019434406);
-  const Scalar t103 = -t40 * Scalar(0.062289772019434406);
-  const Vec r47 = -r43 * Scalar(0.13333333333333333);
-  const Vec r48 = -r44 * Scalar(0.13333333333333333);
-  const Vec r49 = Scalar(4e-05) * r1;
-  const Vec r50 = r45 * t103 + t99 * r40;
-  const Vec r51 = t99 * r41 + t103 * r46;
-  const Vec r52 = t99 * r42;
-  const Vec r53 = -r40 * Scalar(0.24142715559960357);
-  const Vec r54 = -r41 * Scalar(0.24142715559960357);
-  const Vec r55 = -r42 * Scalar(0.24142715559960357);
-  const Vec r56 = r45 * Scalar(0.09104273078360534);
-  const Vec r57 = r46 * Scalar(0.09104273078360534);
-  const Vec r58 = r26 * s4 + r25 * c4;
-  const Vec r59 = s4 * r27;
+  const Scalar t89 = t0*Scalar(2);
+  const Vec r12 = -(r4*Scalar(0.1582435182410141) + r6*Scalar(0.015362473534819262));
+  const Vec r13 = -s23*r9;
+  const Vec r14 = r13*Scalar(79.10779783163265);
+  const Vec r15 = c23*r9;
+  const Vec r16 = r2 - r4*Scalar(0.13996079574310688);
+  const Vec r17 = -r6*Scalar(0.13996079574310688);
+  const Vec r18 = Scalar(0.372123081)*r0;
+  const Vec r19 = -r2*Scalar(0.012640978859357558);
+  const Vec r20 = -r18*Scalar(0.012640978859357558);
+  const Vec r21 = r2*Scalar(0.028683086443649003);
+  const Vec r22 = r18*Scalar(0.028683086443649003);
+  const Vec r23 = r16*c3 - r17*s3;
+  const Vec r24 = r16*s3 + r17*c3;
+  const Vec r25 = r13*Scalar(0.26516326530612244) + r15*Scalar(0.012428571428571428)
+      + r6*Scalar(0.0013455407854634802);
+  const Vec r26 = -(r24*Scalar(0.003341862043757506) + r2*Scalar(0.0033519232310129134));
+  const Vec r27 = -r18*Scalar(0.0033519232310129134);
+  const Vec r28 = r15*Scalar(0.06377551020408163);
+  const Vec r29 = -Scalar(0.0003)*r1;
+  const Scalar t90 = -t57*Scalar(2.1405333333333334);
+  const Scalar t91 = -s5*Scalar(2.1405333333333334);
+  const Vec r30 = r13*s4 - c4*r19;
+  const Vec r31 = -c4*r20;
+  const Scalar t92 = t26*Scalar(0.2763605442176871);
+  const Scalar t93 = t24*Scalar(0.2763605442176871);
+  const Vec r32 = r14*c4 - s4*r2;
+  const Vec r33 = -s4*r18;
+  const Scalar t94 = t57*Scalar(0.0017256656004092366);
+  const Scalar t95 = -t26*Scalar(0.00429965267325087);
+  const Scalar t96 = -t25*Scalar(0.00429965267325087);
+  const Scalar t97 = c5*Scalar(0.0017256656004092366);
+  const Vec r34 = r32*Scalar(0.0008061848762345381);
+  const Vec r35 = r33*Scalar(0.0008061848762345381);
+  const Vec r36 = r23*Scalar(0.003341862043757506) - r2*Scalar(0.0001571093086805868);
+  const Vec r37 = -r18*Scalar(0.0001571093086805868);
+  const Vec r38 = r26*c4 - r25*s4;
+  const Vec r39 = c4*r27;
+  const Vec r40 = -r30*Scalar(0.051479591836734694);
+  const Vec r41 = -r31*Scalar(0.051479591836734694);
+  const Vec r42 = -Scalar(0.00024216)*r0;
+  const Scalar t98 = -t55*Scalar(0.16518004625041294);
+  const Scalar t99 = -t38*Scalar(0.16518004625041294);
+  const Vec r43 = r34*s5 + r28*c5;
+  const Vec r44 = r35*s5 + c5*r29;
+  const Scalar t100 = t40*Scalar(1.3333333333333333);
+  const Scalar t101 = t38*Scalar(1.3333333333333333);
+  const Vec r45 = r32*t97 + r28*t91;
+  const Vec r46 = r33*t97 + t91*r29;
+  const Scalar t102 = -t55*Scalar(0.062289772019434406);
+  const Scalar t103 = -t40*Scalar(0.062289772019434406);
+  const Vec r47 = -r43*Scalar(0.13333333333333333);
+  const Vec r48 = -r44*Scalar(0.13333333333333333);
+  const Vec r49 = Scalar(4e-05)*r1;
+  const Vec r50 = r45*t103 + t99*r40;
+  const Vec r51 = t99*r41 + t103*r46;
+  const Vec r52 = t99*r42;
+  const Vec r53 = -r40*Scalar(0.24142715559960357);
+  const Vec r54 = -r41*Scalar(0.24142715559960357);
+  const Vec r55 = -r42*Scalar(0.24142715559960357);
+  const Vec r56 = r45*Scalar(0.09104273078360534);
+  const Vec r57 = r46*Scalar(0.09104273078360534);
+  const Vec r58 = r26*s4 + r25*c4;
+  const Vec r59 = s4*r27;
   const Vec r60 = r58 + r45;
   const Vec r61 = r46 + r59;
-  const Vec r62 = r38 * s5 + r36 * c5;
-  const Vec r63 = r39 * s5 + c5 * r37;
-  const Scalar t104 = t38 * Scalar(2);
-  const Scalar t105 = t40 * Scalar(2);
-  const Vec r64 = r38 * c5 - r36 * s5;
-  const Vec r65 = r39 * c5 - s5 * r37;
+  const Vec r62 = r38*s5 + r36*c5;
+  const Vec r63 = r39*s5 + c5*r37;
+  const Scalar t104 = t38*Scalar(2);
+  const Scalar t105 = t40*Scalar(2);
+  const Vec r64 = r38*c5 - r36*s5;
+  const Vec r65 = r39*c5 - s5*r37;
   const Vec r66 = r64 + r40;
   const Vec r67 = r65 + r41;
-  const Vec r68 = r53 * c5;
-  const Vec r69 = r54 * c5;
-  const Vec r70 = c5 * r55;
-  const Vec r71 = r53 * s5;
-  const Vec r72 = r54 * s5;
-  const Vec r73 = s5 * r55;
-  const Vec r74 = -(r23 * Scalar(0.029444357416787054) + r71);
+  const Vec r68 = r53*c5;
+  const Vec r69 = r54*c5;
+  const Vec r70 = c5*r55;
+  const Vec r71 = r53*s5;
+  const Vec r72 = r54*s5;
+  const Vec r73 = s5*r55;
+  const Vec r74 = -(r23*Scalar(0.029444357416787054) + r71);
   const Vec r75 = -r72;
   const Vec r76 = -r73;
-  const Vec r77 = r71 * Scalar(21.334975369458128) + r23;
-  const Vec r78 = r72 * Scalar(21.334975369458128);
-  const Vec r79 = r73 * Scalar(21.334975369458128);
+  const Vec r77 = r71*Scalar(21.334975369458128) + r23;
+  const Vec r78 = r72*Scalar(21.334975369458128);
+  const Vec r79 = r73*Scalar(21.334975369458128);
   const Vec r80 = r77 - r21;
   const Vec r81 = r78 - r22;
-  const Scalar t106 = t17 * Scalar(2);
-  const Vec r82 = -(r64 + r40 * Scalar(2.6518004625041294));
-  const Vec r83 = -(r41 * Scalar(2.6518004625041294) + r65);
-  const Vec r84 = -r42 * Scalar(2.6518004625041294);
-  const Vec r85 = r58 + r45 * Scalar(0.3771022798056559);
-  const Vec r86 = r46 * Scalar(0.3771022798056559) + r59;
-  const Vec r87 = r60 * t39 + (r43 * t101 + t102 * r45) + r62 * t105;
-  const Vec r88 = t101 * r44 + (t105 * r63 + t39 * r61) + t102 * r46;
-  const Vec r89 = r60 * t40 + r50 + r85 * qd[4] + r66 * t38;
-  const Vec r90 = r51 + (r86 * qd[4] + r61 * t40 + t38 * r67);
-  const Vec r91 = r52 + t38 * r42;
-  const Vec r92 = r62 * t104 + (r43 * t100 + t98 * r40 - r47 * qd[4]) + r66 * t39;
-  const Vec r93 = t100 * r44 - r48 * qd[4] + t39 * r67 + t104 * r63 + t98 * r41;
-  const Vec r94 = t98 * r42 + (t39 * r42 - r49 * qd[4]);
-  const Vec r95 = r56 * c4 + r68 * s4;
-  const Vec r96 = r57 * c4 + r69 * s4;
-  const Vec r97 = r70 * s4;
-  const Vec r98 = -(r95 + (r13 * Scalar(2.2690558035714288) + r6 * Scalar(0.011855242163588823)));
+  const Scalar t106 = t17*Scalar(2);
+  const Vec r82 = -(r64 + r40*Scalar(2.6518004625041294));
+  const Vec r83 = -(r41*Scalar(2.6518004625041294) + r65);
+  const Vec r84 = -r42*Scalar(2.6518004625041294);
+  const Vec r85 = r58 + r45*Scalar(0.3771022798056559);
+  const Vec r86 = r46*Scalar(0.3771022798056559) + r59;
+  const Vec r87 = r60*t39 + (r43*t101 + t102*r45) + r62*t105;
+  const Vec r88 = t101*r44 + (t105*r63 + t39*r61) + t102*r46;
+  const Vec r89 = r60*t40 + r50 + r85*qd[4] + r66*t38;
+  const Vec r90 = r51 + (r86*qd[4] + r61*t40 + t38*r67);
+  const Vec r91 = r52 + t38*r42;
+  const Vec r92 = r62*t104 + (r43*t100 + t98*r40 - r47*qd[4]) + r66*t39;
+  const Vec r93 = t100*r44 - r48*qd[4] + t39*r67 + t104*r63 + t98*r41;
+  const Vec r94 = t98*r42 + (t39*r42 - r49*qd[4]);
+  const Vec r95 = r56*c4 + r68*s4;
+  const Vec r96 = r57*c4 + r69*s4;
+  const Vec r97 = r70*s4;
+  const Vec r98 = -(r95 + (r13*Scalar(2.2690558035714288) + r6*Scalar(0.011855242163588823)));
   const Vec r99 = -r96;
   const Vec r100 = -r97;
-  const Vec r101 = r95 * Scalar(21.334975369458128) +
-                   (r15 * Scalar(2.2690558035714288) + r6 * Scalar(0.40263205597517354));
-  const Vec r102 = r96 * Scalar(21.334975369458128);
-  const Vec r103 = r97 * Scalar(21.334975369458128);
-  const Vec r104 = r68 * c4 - r56 * s4;
-  const Vec r105 = r69 * c4 - r57 * s4;
-  const Vec r106 = r70 * c4;
-  const Vec r107 = r104 + r24 * Scalar(0.029444357416787054);
+  const Vec r101 = r95*Scalar(21.334975369458128)
+      + (r15*Scalar(2.2690558035714288) + r6*Scalar(0.40263205597517354));
+  const Vec r102 = r96*Scalar(21.334975369458128);
+  const Vec r103 = r97*Scalar(21.334975369458128);
+  const Vec r104 = r68*c4 - r56*s4;
+  const Vec r105 = r69*c4 - r57*s4;
+  const Vec r106 = r70*c4;
+  const Vec r107 = r104 + r24*Scalar(0.029444357416787054);
   const Vec r108 = r107 + (r77 + r13);
   const Vec r109 = r105 + r78;
   const Vec r110 = r106 + r79;
-  const Scalar t107 = t2 * Scalar(2);
+  const Scalar t107 = t2*Scalar(2);
   const Vec r111 = r107 + (r21 - r13);
   const Vec r112 = r105 + r22;
-  const Scalar t108 = t18 * Scalar(2);
-  const Vec r113 = r104 * Scalar(21.334975369458128) + (r24 + r15);
-  const Vec r114 = r105 * Scalar(21.334975369458128);
-  const Vec r115 = r106 * Scalar(21.334975369458128);
-  const Vec r116 = r74 - r2 * Scalar(0.805042845487996) - r113;
-  const Vec r117 = r75 - r18 * Scalar(0.805042845487996) - r114;
+  const Scalar t108 = t18*Scalar(2);
+  const Vec r113 = r104*Scalar(21.334975369458128) + (r24 + r15);
+  const Vec r114 = r105*Scalar(21.334975369458128);
+  const Vec r115 = r106*Scalar(21.334975369458128);
+  const Vec r116 = r74 - r2*Scalar(0.805042845487996) - r113;
+  const Vec r117 = r75 - r18*Scalar(0.805042845487996) - r114;
   const Vec r118 = r76 - r115;
-  const Vec r119 = r85 * s5 + (r47 * c5 - r28 * Scalar(5.333333333333333));
-  const Vec r120 = r48 * c5 - r29 * Scalar(5.333333333333333) + r86 * s5;
-  const Vec r121 = c5 * r49;
-  const Vec r122 = r85 * c5 + (r34 - r47 * s5);
-  const Vec r123 = r35 - r48 * s5 + r86 * c5;
-  const Vec r124 = -s5 * r49;
-  const Vec r125 = r89 * c5 + (r32 * t96 + t93 * r30) + r92 * s5;
-  const Vec r126 = r90 * c5 + (t93 * r31 + t96 * r33) + r93 * s5;
-  const Vec r127 = r94 * s5 + r91 * c5;
-  const Vec r128 = r32 * t95 - t24 * r28 - r122 * qd[3] + r87;
-  const Vec r129 = t95 * r33 - t24 * r29 - r123 * qd[3] + r88;
-  const Vec r130 = -r124 * qd[3];
-  const Vec r131 = r82 * qd[3] + (r30 * t92 - t25 * r28) - r89 * s5 + r92 * c5;
-  const Vec r132 = r83 * qd[3] + (t92 * r31 - t25 * r29) - r90 * s5 + r93 * c5;
-  const Vec r133 = r84 * qd[3] - r91 * s5 + r94 * c5;
+  const Vec r119 = r85*s5 + (r47*c5 - r28*Scalar(5.333333333333333));
+  const Vec r120 = r48*c5 - r29*Scalar(5.333333333333333) + r86*s5;
+  const Vec r121 = c5*r49;
+  const Vec r122 = r85*c5 + (r34 - r47*s5);
+  const Vec r123 = r35 - r48*s5 + r86*c5;
+  const Vec r124 = -s5*r49;
+  const Vec r125 = r89*c5 + (r32*t96 + t93*r30) + r92*s5;
+  const Vec r126 = r90*c5 + (t93*r31 + t96*r33) + r93*s5;
+  const Vec r127 = r94*s5 + r91*c5;
+  const Vec r128 = r32*t95 - t24*r28 - r122*qd[3] + r87;
+  const Vec r129 = t95*r33 - t24*r29 - r123*qd[3] + r88;
+  const Vec r130 = -r124*qd[3];
+  const Vec r131 = r82*qd[3] + (r30*t92 - t25*r28) - r89*s5 + r92*c5;
+  const Vec r132 = r83*qd[3] + (t92*r31 - t25*r29) - r90*s5 + r93*c5;
+  const Vec r133 = r84*qd[3] - r91*s5 + r94*c5;
   const Vec r134 = r119 + r98;
   const Vec r135 = r120 + r99;
   const Vec r136 = r100 + r121;
   const Vec r137 = r134 + r19;
   const Vec r138 = r135 + r20;
-  const Vec r139 = r15 * Scalar(2.8763233418367347) - r98 - r134;
+  const Vec r139 = r15*Scalar(2.8763233418367347) - r98 - r134;
   const Vec r140 = -(r135 + r99);
   const Vec r141 = -(r136 + r100);
-  const Vec r142 = r122 * c4 + (r101 + r13 * Scalar(63.68516666666667)) + r82 * s4;
-  const Vec r143 = r123 * c4 + (r102 + r83 * s4);
-  const Vec r144 = r103 + (r124 * c4 + s4 * r84);
-  const Vec r145 = r142 + (r101 + r13 * Scalar(66.5614900085034));
+  const Vec r142 = r122*c4 + (r101 + r13*Scalar(63.68516666666667)) + r82*s4;
+  const Vec r143 = r123*c4 + (r102 + r83*s4);
+  const Vec r144 = r103 + (r124*c4 + s4*r84);
+  const Vec r145 = r142 + (r101 + r13*Scalar(66.5614900085034));
   const Vec r146 = r143 + r102;
   const Vec r147 = r144 + r103;
-  const Vec r148 = r125 + (r116 * t17 + r111 * t108) + r145 * t2;
-  const Vec r149 = r126 + (r117 * t17 + r112 * t108) + r146 * t2;
-  const Vec r150 = r127 + (r118 * t17 + r106 * t108 + r147 * t2);
-  const Vec r151 = r131 * c4 + (r128 * s4 + (r139 * t2 + (r116 * t18 + r80 * t106)));
-  const Vec r152 = r129 * s4 + (r140 * t2 + (r117 * t18 + r81 * t106)) + r132 * c4;
-  const Vec r153 = r133 * c4 + (r118 * t18 + (r130 * s4 + r79 * t106) + r141 * t2);
-  const Vec r154 = r95 * Scalar(21.27093596059113) + (r14 + r15 * Scalar(2.329278273809524));
-  const Vec r155 = r96 * Scalar(21.27093596059113);
-  const Vec r156 = r97 * Scalar(21.27093596059113);
-  const Scalar t109 = -Scalar(0.6952292728114868) * qd[0];
-  const Vec r157 = r154 + r4 * Scalar(0.007681236767409631);
-  const Vec r158 = -(r157 * Scalar(2) + r6 * Scalar(3.624627099796509));
-  const Vec r159 = -r155 * Scalar(2);
-  const Vec r160 = -r156 * Scalar(2);
-  const Vec r161 = r71 * Scalar(21.27093596059113) - r2 * Scalar(0.029444357416787054);
-  const Vec r162 = r72 * Scalar(21.27093596059113) - r18 * Scalar(0.029444357416787054);
-  const Vec r163 = r73 * Scalar(21.27093596059113);
-  const Vec r164 = -(r104 * Scalar(21.27093596059113) + r2);
-  const Vec r165 = -(r105 * Scalar(21.27093596059113) + r18);
-  const Vec r166 = -r106 * Scalar(21.27093596059113);
-  const Vec r167 = r164 * c3 + r161 * s3;
-  const Vec r168 = r165 * c3 + r162 * s3;
-  const Vec r169 = r166 * c3 + r163 * s3;
+  const Vec r148 = r125 + (r116*t17 + r111*t108) + r145*t2;
+  const Vec r149 = r126 + (r117*t17 + r112*t108) + r146*t2;
+  const Vec r150 = r127 + (r118*t17 + r106*t108 + r147*t2);
+  const Vec r151 = r131*c4 + (r128*s4 + (r139*t2 + (r116*t18 + r80*t106)));
+  const Vec r152 = r129*s4 + (r140*t2 + (r117*t18 + r81*t106)) + r132*c4;
+  const Vec r153 = r133*c4 + (r118*t18 + (r130*s4 + r79*t106) + r141*t2);
+  const Vec r154 = r95*Scalar(21.27093596059113) + (r14 + r15*Scalar(2.329278273809524));
+  const Vec r155 = r96*Scalar(21.27093596059113);
+  const Vec r156 = r97*Scalar(21.27093596059113);
+  const Scalar t109 = -Scalar(0.6952292728114868)*qd[0];
+  const Vec r157 = r154 + r4*Scalar(0.007681236767409631);
+  const Vec r158 = -(r157*Scalar(2) + r6*Scalar(3.624627099796509));
+  const Vec r159 = -r155*Scalar(2);
+  const Vec r160 = -r156*Scalar(2);
+  const Vec r161 = r71*Scalar(21.27093596059113) - r2*Scalar(0.029444357416787054);
+  const Vec r162 = r72*Scalar(21.27093596059113) - r18*Scalar(0.029444357416787054);
+  const Vec r163 = r73*Scalar(21.27093596059113);
+  const Vec r164 = -(r104*Scalar(21.27093596059113) + r2);
+  const Vec r165 = -(r105*Scalar(21.27093596059113) + r18);
+  const Vec r166 = -r106*Scalar(21.27093596059113);
+  const Vec r167 = r164*c3 + r161*s3;
+  const Vec r168 = r165*c3 + r162*s3;
+  const Vec r169 = r166*c3 + r163*s3;
   const Vec r170 = r167 + (r7 - r5);
-  const Scalar t110 = Scalar(2) * qd[1];
-  const Vec r171 = r167 * Scalar(0.3476146364057434) + (r157 + Scalar(0.023751) * r1);
-  const Vec r172 = r168 * Scalar(0.3476146364057434) + r155;
-  const Vec r173 = r169 * Scalar(0.3476146364057434) + r156;
+  const Scalar t110 = Scalar(2)*qd[1];
+  const Vec r171 = r167*Scalar(0.3476146364057434) + (r157 + Scalar(0.023751)*r1);
+  const Vec r172 = r168*Scalar(0.3476146364057434) + r155;
+  const Vec r173 = r169*Scalar(0.3476146364057434) + r156;
   const Vec r174 = r167 + (r5 + r8);
-  const Scalar t111 = t1 * Scalar(2);
-  const Vec r175 = r161 * c3 - r164 * s3;
-  const Vec r176 = r162 * c3 - r165 * s3;
-  const Vec r177 = r163 * c3 - r166 * s3;
-  const Vec r178 = r175 - r4 * Scalar(0.7469110106831914);
-  const Vec r179 = r178 + (Scalar(1.601861202) * r1 - r10);
-  const Vec r180 = r175 * Scalar(0.3476146364057434) +
-                   (r4 * Scalar(1.7331917907777477) + Scalar(0.690314699) * r1 -
-                    r6 * Scalar(0.007681236767409631));
-  const Vec r181 = r176 * Scalar(0.3476146364057434);
-  const Vec r182 = r177 * Scalar(0.3476146364057434);
-  const Vec r183 = r128 * c4 + (r139 * t17 + r108 * t107) + r145 * t18 - r131 * s4;
-  const Vec r184 = r129 * c4 + (r140 * t17 + r109 * t107) + r146 * t18 - r132 * s4;
-  const Vec r185 = r110 * t107 + r130 * c4 + r141 * t17 + r147 * t18 - r133 * s4;
-  const Vec r186 = r174 * t111 + r12 * qd[1] + r179 * t0;
-  const Vec r187 = r168 * t111 + r176 * t0;
-  const Vec r188 = r169 * t111 + r177 * t0;
-  const Vec r189 = r158 * qd[1] + r11 * t89 + r179 * t1;
-  const Vec r190 = r176 * t1 + r159 * qd[1];
-  const Vec r191 = r177 * t1 + r160 * qd[1];
-  const Vec r192 = r186 * qd[0] +
-                   (r171 * qdd[0] - (r175 * Scalar(22.71885132005558) + Scalar(37.2347379) * r1)) +
-                   t84 * r3;
-  const Vec r193 = r172 * qdd[0] - r176 * Scalar(22.71885132005558) + r187 * qd[0];
-  const Vec r194 = r173 * qdd[0] - r177 * Scalar(22.71885132005558) + r188 * qd[0];
-  const Vec r195 = r148 * qd[0] + (t75 * r9 + r137 * qdd[0]);
-  const Vec r196 = r149 * qd[0] + r138 * qdd[0];
-  const Vec r197 = r150 * qd[0] + r136 * qdd[0];
-  const Vec r198 = r164 * t11 + r161 * t7 + t69 * r16 + t68 * r17;
-  const Vec r199 = r165 * t11 + r162 * t7;
-  const Vec r200 = t11 * r166 + t7 * r163;
-  const Vec r201 = r128 * t2 +
-                   (r122 * t20 + (t34 * r68 + r56 * t37 + t52 * r25 + t60 * r26) + r82 * t3) +
-                   t63 * r14 - t64 * r19 + r131 * t17;
-  const Vec r202 = r123 * t20 + t34 * r69 + (t37 * r57 + r83 * t3) + t60 * r27 + r129 * t2 +
-                   r132 * t17 - t64 * r20;
-  const Vec r203 = r133 * t17 + (t34 * r70 + (r130 * t2 + r84 * t3 + t20 * r124));
-  const Vec r204 =
-      r89 * t26 + r92 * t24 +
-      (t94 * r32 + (r38 * t49 + (r47 * t28 + r36 * t50) + r85 * t27 + (t47 * r53 + t58 * r28)));
-  const Vec r205 = t94 * r33 + (r90 * t26 + (t27 * r86 + r48 * t28 + t49 * r39 + t50 * r37) +
-                                r93 * t24 + (t47 * r54 + t58 * r29));
-  const Vec r206 = r91 * t26 + t28 * r49 + r94 * t24 + t47 * r55;
-  const Vec r207 = r148 * c23 + r151 * s23 + (r186 * c2 + r154 * t109 + r189 * s2);
-  const Vec r208 = r149 * c23 + r152 * s23 + (r187 * c2 + r155 * t109 + r190 * s2);
-  const Vec r209 = r150 * c23 + (r188 * c2 + r156 * t109 + r191 * s2) + r153 * s23;
-  const Vec r210 = r183 + (r158 * t0 + r12 * t1 + r170 * t110);
-  const Vec r211 = r184 + (r168 * t110 + r159 * t0);
-  const Vec r212 = r185 + (r169 * t110 + r160 * t0);
-  const Vec r213 = r125 + (r82 * t24 - r122 * t25);
-  const Vec r214 = r126 + (r83 * t24 - r123 * t25);
-  const Vec r215 = r127 + (t24 * r84 - t25 * r124);
-  const Vec r216 = r87 + (r85 * t39 - r47 * t38);
-  const Vec r217 = r88 + (r86 * t39 - r48 * t38);
-  const Vec r218 = -t38 * r49;
-  const Vec r219 = r189 * qd[0] +
-                   (r180 * qdd[0] + (r167 * Scalar(22.71885132005558) + Scalar(1.024164) * r1)) -
-                   t86 * r3;
-  const Vec r220 = r181 * qdd[0] + r168 * Scalar(22.71885132005558) + r190 * qd[0];
-  const Vec r221 = r182 * qdd[0] + r169 * Scalar(22.71885132005558) + r191 * qd[0];
-  const Vec r222 = r151 * qd[0] + r142 * qdd[0] - t77 * r9;
-  const Vec r223 = r152 * qd[0] + r143 * qdd[0];
-  const Vec r224 = r153 * qd[0] + r144 * qdd[0];
-  const Vec r225 = r161 * t11 - r164 * t7 - t69 * r17 + t68 * r16;
-  const Vec r226 = r162 * t11 - r165 * t7;
-  const Vec r227 = t11 * r163 - t7 * r166;
-  const Vec r228 = r128 * t17 +
-                   (t37 * r68 - t34 * r56 + t52 * r26 - t60 * r25 - r122 * t3 + r82 * t20) -
-                   t63 * r2 + t64 * r13 - r131 * t2;
-  const Vec r229 = r129 * t17 + (t37 * r69 + r83 * t20 - (r123 * t3 + t34 * r57) + t52 * r27) -
-                   r132 * t2 - t63 * r18;
-  const Vec r230 = t37 * r70 + (r130 * t17 - r124 * t3 + t20 * r84) - r133 * t2;
-  const Vec r231 =
-      r92 * t26 - r89 * t24 +
-      (t90 * r28 + (r38 * t50 + t46 * r53 - (r47 * t27 + r36 * t49) + (r85 * t28 + t58 * r34)));
-  const Vec r232 = t90 * r29 + (r86 * t28 - t27 * r48 - t49 * r37 + t50 * r39 + t46 * r54 -
-                                r90 * t24 + (r93 * t26 + t58 * r35));
-  const Vec r233 = t46 * r55 - (r91 * t24 + t27 * r49) + r94 * t26;
-  const Vec r234 = r222 * c23 - r195 * s23;
-  const Vec r235 = r223 * c23 - r196 * s23;
-  const Vec r236 = r224 * c23 - r197 * s23;
-  const Vec r237 = r234 + (r219 * c2 - r192 * s2);
-  const Vec r238 = r235 + (r220 * c2 - r193 * s2);
-  const Vec r239 = r236 + (r221 * c2 - r194 * s2);
-  const Vec r240 = r234 + (r225 * c3 - r198 * s3);
-  const Vec r241 = r235 + (r226 * c3 - r199 * s3);
-  const Vec r242 = r236 + (r227 * c3 - r200 * s3);
-  const Vec r243 = r228 * c4 - r201 * s4;
-  const Vec r244 = r229 * c4 - r202 * s4;
-  const Vec r245 = r230 * c4 - r203 * s4;
-  const Vec r246 = r231 * c5 - r204 * s5;
-  const Vec r247 = r232 * c5 - r205 * s5;
-  const Vec r248 = r233 * c5 - r206 * s5;
+  const Scalar t111 = t1*Scalar(2);
+  const Vec r175 = r161*c3 - r164*s3;
+  const Vec r176 = r162*c3 - r165*s3;
+  const Vec r177 = r163*c3 - r166*s3;
+  const Vec r178 = r175 - r4*Scalar(0.7469110106831914);
+  const Vec r179 = r178 + (Scalar(1.601861202)*r1 - r10);
+  const Vec r180 = r175*Scalar(0.3476146364057434)
+      + (r4*Scalar(1.7331917907777477) + Scalar(0.690314699)*r1 - r6*Scalar(0.007681236767409631));
+  const Vec r181 = r176*Scalar(0.3476146364057434);
+  const Vec r182 = r177*Scalar(0.3476146364057434);
+  const Vec r183 = r128*c4 + (r139*t17 + r108*t107) + r145*t18 - r131*s4;
+  const Vec r184 = r129*c4 + (r140*t17 + r109*t107) + r146*t18 - r132*s4;
+  const Vec r185 = r110*t107 + r130*c4 + r141*t17 + r147*t18 - r133*s4;
+  const Vec r186 = r174*t111 + r12*qd[1] + r179*t0;
+  const Vec r187 = r168*t111 + r176*t0;
+  const Vec r188 = r169*t111 + r177*t0;
+  const Vec r189 = r158*qd[1] + r11*t89 + r179*t1;
+  const Vec r190 = r176*t1 + r159*qd[1];
+  const Vec r191 = r177*t1 + r160*qd[1];
+  const Vec r192 = r186*qd[0]
+      + (r171*qdd[0] - (r175*Scalar(22.71885132005558) + Scalar(37.2347379)*r1)) + t84*r3;
+  const Vec r193 = r172*qdd[0] - r176*Scalar(22.71885132005558) + r187*qd[0];
+  const Vec r194 = r173*qdd[0] - r177*Scalar(22.71885132005558) + r188*qd[0];
+  const Vec r195 = r148*qd[0] + (t75*r9 + r137*qdd[0]);
+  const Vec r196 = r149*qd[0] + r138*qdd[0];
+  const Vec r197 = r150*qd[0] + r136*qdd[0];
+  const Vec r198 = r164*t11 + r161*t7 + t69*r16 + t68*r17;
+  const Vec r199 = r165*t11 + r162*t7;
+  const Vec r200 = t11*r166 + t7*r163;
+  const Vec r201 = r128*t2 + (r122*t20 + (t34*r68 + r56*t37 + t52*r25 + t60*r26) + r82*t3) + t63*r14
+      - t64*r19 + r131*t17;
+  const Vec r202 = r123*t20 + t34*r69 + (t37*r57 + r83*t3) + t60*r27 + r129*t2 + r132*t17 - t64*r20;
+  const Vec r203 = r133*t17 + (t34*r70 + (r130*t2 + r84*t3 + t20*r124));
+  const Vec r204 = r89*t26 + r92*t24
+      + (t94*r32 + (r38*t49 + (r47*t28 + r36*t50) + r85*t27 + (t47*r53 + t58*r28)));
+  const Vec r205 = t94*r33
+      + (r90*t26 + (t27*r86 + r48*t28 + t49*r39 + t50*r37) + r93*t24 + (t47*r54 + t58*r29));
+  const Vec r206 = r91*t26 + t28*r49 + r94*t24 + t47*r55;
+  const Vec r207 = r148*c23 + r151*s23 + (r186*c2 + r154*t109 + r189*s2);
+  const Vec r208 = r149*c23 + r152*s23 + (r187*c2 + r155*t109 + r190*s2);
+  const Vec r209 = r150*c23 + (r188*c2 + r156*t109 + r191*s2) + r153*s23;
+  const Vec r210 = r183 + (r158*t0 + r12*t1 + r170*t110);
+  const Vec r211 = r184 + (r168*t110 + r159*t0);
+  const Vec r212 = r185 + (r169*t110 + r160*t0);
+  const Vec r213 = r125 + (r82*t24 - r122*t25);
+  const Vec r214 = r126 + (r83*t24 - r123*t25);
+  const Vec r215 = r127 + (t24*r84 - t25*r124);
+  const Vec r216 = r87 + (r85*t39 - r47*t38);
+  const Vec r217 = r88 + (r86*t39 - r48*t38);
+  const Vec r218 = -t38*r49;
+  const Vec r219 = r189*qd[0]
+      + (r180*qdd[0] + (r167*Scalar(22.71885132005558) + Scalar(1.024164)*r1)) - t86*r3;
+  const Vec r220 = r181*qdd[0] + r168*Scalar(22.71885132005558) + r190*qd[0];
+  const Vec r221 = r182*qdd[0] + r169*Scalar(22.71885132005558) + r191*qd[0];
+  const Vec r222 = r151*qd[0] + r142*qdd[0] - t77*r9;
+  const Vec r223 = r152*qd[0] + r143*qdd[0];
+  const Vec r224 = r153*qd[0] + r144*qdd[0];
+  const Vec r225 = r161*t11 - r164*t7 - t69*r17 + t68*r16;
+  const Vec r226 = r162*t11 - r165*t7;
+  const Vec r227 = t11*r163 - t7*r166;
+  const Vec r228 = r128*t17 + (t37*r68 - t34*r56 + t52*r26 - t60*r25 - r122*t3 + r82*t20) - t63*r2
+      + t64*r13 - r131*t2;
+  const Vec r229 = r129*t17 + (t37*r69 + r83*t20 - (r123*t3 + t34*r57) + t52*r27) - r132*t2
+      - t63*r18;
+  const Vec r230 = t37*r70 + (r130*t17 - r124*t3 + t20*r84) - r133*t2;
+  const Vec r231 = r92*t26 - r89*t24
+      + (t90*r28 + (r38*t50 + t46*r53 - (r47*t27 + r36*t49) + (r85*t28 + t58*r34)));
+  const Vec r232 = t90*r29
+      + (r86*t28 - t27*r48 - t49*r37 + t50*r39 + t46*r54 - r90*t24 + (r93*t26 + t58*r35));
+  const Vec r233 = t46*r55 - (r91*t24 + t27*r49) + r94*t26;
+  const Vec r234 = r222*c23 - r195*s23;
+  const Vec r235 = r223*c23 - r196*s23;
+  const Vec r236 = r224*c23 - r197*s23;
+  const Vec r237 = r234 + (r219*c2 - r192*s2);
+  const Vec r238 = r235 + (r220*c2 - r193*s2);
+  const Vec r239 = r236 + (r221*c2 - r194*s2);
+  const Vec r240 = r234 + (r225*c3 - r198*s3);
+  const Vec r241 = r235 + (r226*c3 - r199*s3);
+  const Vec r242 = r236 + (r227*c3 - r200*s3);
+  const Vec r243 = r228*c4 - r201*s4;
+  const Vec r244 = r229*c4 - r202*s4;
+  const Vec r245 = r230*c4 - r203*s4;
+  const Vec r246 = r231*c5 - r204*s5;
+  const Vec r247 = r232*c5 - r205*s5;
+  const Vec r248 = r233*c5 - r206*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r237[0];
   dtau_dq[2] = r240[0];
@@ -6068,7 +5955,7 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r215[1];
   dtau_dqd[34] = r218[1];
   dtau_dqd[35] = r52[1];
-#endif
+  #endif
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d

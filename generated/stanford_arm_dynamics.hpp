@@ -129,6 +129,7 @@ inline void sin_cos(const double (&x)[n], double (&s)[n], double (&c)[n]) {
     for (int i = 0; i < n; ++i) sin_cos(x[i], s[i], c[i]);
 }
 
+
 // Lanes<Scalar, W>::type: W values of Scalar, one per output tau_i, for the derivative
 // functions' reverse mode on vectors. Lane by lane: a + b, a - b, -a, s * a, a * s,
 // a / s; a[k] is lane k and type{} has every lane 0. For double with GCC or Clang it is their
@@ -2953,203 +2954,198 @@ void inverse_dynamics_derivatives(
   Vec r5{};
   r5[5] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
-  const Scalar t2 = t1 * qd[1];
-  const Scalar t3 = s2 * qdd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = s2*qdd[0];
   const Scalar t4 = t2 + t3;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
-                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
-  const Scalar t7 = c2 * qdd[0];
-  const Scalar t8 = t0 * x.q[2];
-  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
-  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
-                     t7 - t9 * Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1] * qd[1]);
-  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
-  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t8 = t0*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0 * s4 + c4 * qd[1];
-  const Scalar t15 = t0 * c4 - s4 * qd[1];
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t15 = t0*c4 - s4*qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
-  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
-  const Scalar t19 = t0 * qd[1];
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t19 = t0*qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Scalar t21 = t10 * s4 + t6 * c4;
+  const Scalar t21 = t10*s4 + t6*c4;
   // Link 5, outward
-  const Scalar t22 = t14 * c5 + t16 * s5;
-  const Scalar t23 = t16 * c5 - t14 * s5;
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
   const Scalar t24 = qd[4] - t15;
-  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
-  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
   const Scalar t27 = qdd[4] - t18;
-  const Scalar t28 = t22 * t23;
+  const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
-  const Scalar t30 = (t24 * t24);
-  const Scalar t31 = (t22 * t22) + t30;
-  const Scalar t32 = t10 * c4 - t6 * s4;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = t10*c4 - t6*s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Scalar t34 = t33 * Scalar(2.8044197655505076);
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23 * t24;
-  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
-                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
-  const Scalar t38 = t22 * t24;
-  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
-  const Scalar t40 = t34 * t22 - (t26 + t38);
-  const Scalar t41 = t21 * c5 - t13 * s5;
-  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
-                     t41 * Scalar(0.3160797702977073);
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29 * c5 + t31 * s5;
-  const Scalar t44 = t20 - t14 * t15;
-  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
-  const Scalar t46 = (t16 * t16);
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16*t16);
   const Scalar t47 = t25 + t36;
-  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
-  const Scalar t49 = t37 * c5 + t39 * s5;
-  const Scalar t50 = t17 + t15 * t16;
-  const Scalar t51 =
-      t49 * Scalar(0.019937600644122384) +
-      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
-  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
-  const Scalar t53 = t18 + t14 * t16;
-  const Scalar t54 = t39 * c5 - t37 * s5;
-  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
-                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14*t16;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0 * t1;
+  const Scalar t56 = t0*t1;
   const Scalar t57 = qdd[1] - t56;
-  const Scalar t58 =
-      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
-  const Scalar t59 = t31 * c5 - t29 * s5;
-  const Scalar t60 = (t0 * t0) + t11;
-  const Scalar t61 = t59 * Scalar(9.499338099020386) +
-                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
-  const Scalar t62 = t45 * c4 + t48 * s4;
-  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
-                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51 * s4 +
-                     (t6 * Scalar(81.49519703882626) -
-                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
-                     t52 * c4 - t63 * x.q[2];
-  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Scalar t69 = t58 * Scalar(0.022662);
-  const Scalar t70 = Scalar(0.022662) * x.q[2];
-  const Vec r8 = -Scalar(0.003489948) * r0;
-  const Vec r9 = -s2 * r8;
-  const Vec r10 = c2 * r8;
-  const Vec r11 = -r9 * Scalar(1.5373982649598217);
-  const Vec r12 = -Scalar(0.00536544) * r1;
-  const Vec r13 = -r11 * x.q[2];
-  const Vec r14 = r13 * Scalar(4.2236983360171765);
-  const Vec r15 = r9 - Scalar(0.022662) * r2;
-  const Vec r16 = -r15 * Scalar(125.2905745300503);
-  const Scalar t71 = t0 * Scalar(2);
-  const Vec r17 = r15 * Scalar(9.499338099020386);
-  const Vec r18 = r10 + t70 * r1;
-  const Vec r19 = -r18 * Scalar(125.2905745300503);
-  const Vec r20 = -(r19 + Scalar(4.2886030025) * r1);
-  const Vec r21 = Scalar(0.003489948) * r3 - r10;
-  const Vec r22 = r21 * Scalar(0.030652032637735575);
-  const Vec r23 = r21 * Scalar(1.5373982649598217);
-  const Vec r24 = r11 * c4 - s4 * r12;
-  const Vec r25 = r11 * s4 + c4 * r12;
-  const Scalar t72 = -t15 * Scalar(2);
-  const Vec r26 = -(r25 * Scalar(1.2240417934037098) + r15);
-  const Vec r27 = r25 * Scalar(0.019937600644122384);
-  const Vec r28 = r14 * s4 + r18 * c4;
-  const Scalar t73 = t14 * Scalar(2);
-  const Vec r29 = r28 * Scalar(9.499338099020386);
+  const Scalar t69 = t58*Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662)*x.q[2];
+  const Vec r8 = -Scalar(0.003489948)*r0;
+  const Vec r9 = -s2*r8;
+  const Vec r10 = c2*r8;
+  const Vec r11 = -r9*Scalar(1.5373982649598217);
+  const Vec r12 = -Scalar(0.00536544)*r1;
+  const Vec r13 = -r11*x.q[2];
+  const Vec r14 = r13*Scalar(4.2236983360171765);
+  const Vec r15 = r9 - Scalar(0.022662)*r2;
+  const Vec r16 = -r15*Scalar(125.2905745300503);
+  const Scalar t71 = t0*Scalar(2);
+  const Vec r17 = r15*Scalar(9.499338099020386);
+  const Vec r18 = r10 + t70*r1;
+  const Vec r19 = -r18*Scalar(125.2905745300503);
+  const Vec r20 = -(r19 + Scalar(4.2886030025)*r1);
+  const Vec r21 = Scalar(0.003489948)*r3 - r10;
+  const Vec r22 = r21*Scalar(0.030652032637735575);
+  const Vec r23 = r21*Scalar(1.5373982649598217);
+  const Vec r24 = r11*c4 - s4*r12;
+  const Vec r25 = r11*s4 + c4*r12;
+  const Scalar t72 = -t15*Scalar(2);
+  const Vec r26 = -(r25*Scalar(1.2240417934037098) + r15);
+  const Vec r27 = r25*Scalar(0.019937600644122384);
+  const Vec r28 = r14*s4 + r18*c4;
+  const Scalar t73 = t14*Scalar(2);
+  const Vec r29 = r28*Scalar(9.499338099020386);
   const Vec r30 = r28 + r25;
-  const Scalar t74 = t16 * Scalar(2);
-  const Vec r31 = r14 * c4 - r18 * s4;
-  const Vec r32 = r21 * Scalar(1.8818397294171718) - r24 - r31;
-  const Vec r33 = r31 * Scalar(9.499338099020386);
-  const Vec r34 = -(r24 * Scalar(19.54835681696189) + Scalar(0.1048855356) * r4);
-  const Vec r35 = r34 * Scalar(0.3160797702977073);
-  const Vec r36 = -r34 * Scalar(0.0010199118437833482);
-  const Vec r37 = r27 * s5 + r22 * c5;
-  const Vec r38 = -(r37 * Scalar(3.7392263540673434) + r36);
-  const Vec r39 = r27 * c5 - r22 * s5;
-  const Scalar t75 = t23 * Scalar(2);
-  const Vec r40 = r29 - r39 * Scalar(984.2161235440387);
-  const Vec r41 = r37 * Scalar(2.8044197655505076) + Scalar(0.0003) * r5;
-  const Vec r42 = r36 * t22 + r39 * t24;
-  const Vec r43 = r42 * Scalar(2.8044197655505076);
-  const Vec r44 = r39 * Scalar(309.90891244601494);
-  const Vec r45 = r33 * s5 + r17 * c5;
-  const Scalar t76 = t22 * Scalar(2);
+  const Scalar t74 = t16*Scalar(2);
+  const Vec r31 = r14*c4 - r18*s4;
+  const Vec r32 = r21*Scalar(1.8818397294171718) - r24 - r31;
+  const Vec r33 = r31*Scalar(9.499338099020386);
+  const Vec r34 = -(r24*Scalar(19.54835681696189) + Scalar(0.1048855356)*r4);
+  const Vec r35 = r34*Scalar(0.3160797702977073);
+  const Vec r36 = -r34*Scalar(0.0010199118437833482);
+  const Vec r37 = r27*s5 + r22*c5;
+  const Vec r38 = -(r37*Scalar(3.7392263540673434) + r36);
+  const Vec r39 = r27*c5 - r22*s5;
+  const Scalar t75 = t23*Scalar(2);
+  const Vec r40 = r29 - r39*Scalar(984.2161235440387);
+  const Vec r41 = r37*Scalar(2.8044197655505076) + Scalar(0.0003)*r5;
+  const Vec r42 = r36*t22 + r39*t24;
+  const Vec r43 = r42*Scalar(2.8044197655505076);
+  const Vec r44 = r39*Scalar(309.90891244601494);
+  const Vec r45 = r33*s5 + r17*c5;
+  const Scalar t76 = t22*Scalar(2);
   const Vec r46 = r45 - r39;
-  const Scalar t77 = t24 * Scalar(2);
-  const Vec r47 = r33 * c5 + (r37 - r17 * s5);
+  const Scalar t77 = t24*Scalar(2);
+  const Vec r47 = r33*c5 + (r37 - r17*s5);
   const Vec r48 = r47 + r34;
-  const Vec r49 = -(r47 + r34 * Scalar(1.0038136812451002));
+  const Vec r49 = -(r47 + r34*Scalar(1.0038136812451002));
   const Vec r50 = r41 - r36;
-  const Vec r51 = r29 - r39 * Scalar(980.4768971899714);
-  const Vec r52 = r38 * t22 + r39 * t34 + r40 * t23 + r46 * t77;
-  const Vec r53 = r40 * t24 + r39 * t75 + (r43 + r51 * qd[4]) + r48 * t22;
-  const Vec r54 = r38 * t24 + r36 * t34 + r45 * t76 + (r48 * t23 - r50 * qd[4]);
-  const Vec r55 = r35 * c5 - r21;
-  const Vec r56 = r50 * c5 + (r51 * s5 + r32);
-  const Vec r57 = r10 * Scalar(4.584595529790128) - r56;
+  const Vec r51 = r29 - r39*Scalar(980.4768971899714);
+  const Vec r52 = r38*t22 + r39*t34 + r40*t23 + r46*t77;
+  const Vec r53 = r40*t24 + r39*t75 + (r43 + r51*qd[4]) + r48*t22;
+  const Vec r54 = r38*t24 + r36*t34 + r45*t76 + (r48*t23 - r50*qd[4]);
+  const Vec r55 = r35*c5 - r21;
+  const Vec r56 = r50*c5 + (r51*s5 + r32);
+  const Vec r57 = r10*Scalar(4.584595529790128) - r56;
   const Vec r58 = r23 - r49;
-  const Vec r59 = r51 * c5 + r26 - r50 * s5;
-  const Vec r60 = r53 * c5 + (r26 * t15 + r23 * t14 + r30 * t74) + r54 * s5;
-  const Vec r61 = r26 * t16 + r25 * t72 - r32 * t14 - r52 + r59 * qd[3];
-  const Vec r62 = r28 * t73 + r23 * t16 - r32 * t15 - r58 * qd[3] - r53 * s5 + r54 * c5;
-  const Vec r63 = r25 * Scalar(0.6504495437466452) + r15 * Scalar(43.96699320448327) - r35 * s5;
-  const Vec r64 = r63 * Scalar(6.4935064935064934);
-  const Vec r65 = r64 * x.q[2] + r16;
-  const Scalar t78 = Scalar(2) * qd[1];
-  const Vec r66 =
-      r44 * c4 - (r18 * Scalar(43.96699320448327) + r12 * Scalar(81.49519703882626)) + r55 * s4;
-  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
-  const Vec r67 = -r66 * Scalar(6.4935064935064934);
-  const Vec r68 = r64 * t0 - r67 * t1;
+  const Vec r59 = r51*c5 + r26 - r50*s5;
+  const Vec r60 = r53*c5 + (r26*t15 + r23*t14 + r30*t74) + r54*s5;
+  const Vec r61 = r26*t16 + r25*t72 - r32*t14 - r52 + r59*qd[3];
+  const Vec r62 = r28*t73 + r23*t16 - r32*t15 - r58*qd[3] - r53*s5 + r54*c5;
+  const Vec r63 = r25*Scalar(0.6504495437466452) + r15*Scalar(43.96699320448327) - r35*s5;
+  const Vec r64 = r63*Scalar(6.4935064935064934);
+  const Vec r65 = r64*x.q[2] + r16;
+  const Scalar t78 = Scalar(2)*qd[1];
+  const Vec r66 = r44*c4 - (r18*Scalar(43.96699320448327) + r12*Scalar(81.49519703882626)) + r55*s4;
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r67 = -r66*Scalar(6.4935064935064934);
+  const Vec r68 = r64*t0 - r67*t1;
   const Vec r69 = r56 + r66;
-  const Vec r70 =
-      r13 * Scalar(185.70331603745453) + r11 * Scalar(81.49519703882626) - r44 * s4 + r55 * c4;
-  const Scalar t81 = t5 * Scalar(6.4935064935064934);
-  const Scalar t82 = -Scalar(2) * qd[0];
-  const Scalar t83 = t0 * Scalar(12.987012987012987);
-  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
-  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
-  const Vec r71 = r70 * t85 - r13 * Scalar(529.1895911612095);
-  const Vec r72 = r58 * c4 - r11 * Scalar(799.301269327399) + r59 * s4 + r71;
+  const Vec r70 = r13*Scalar(185.70331603745453) + r11*Scalar(81.49519703882626) - r44*s4 + r55*c4;
+  const Scalar t81 = t5*Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2)*qd[0];
+  const Scalar t83 = t0*Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934)*x.q[2];
+  const Vec r71 = r70*t85 - r13*Scalar(529.1895911612095);
+  const Vec r72 = r58*c4 - r11*Scalar(799.301269327399) + r59*s4 + r71;
   const Vec r73 = r72 + r63;
-  const Vec r74 = r72 + (r71 - r11 * Scalar(802.283317398014));
-  const Vec r75 = r60 + (r20 * t0 - r67 * t8) + r74 * qd[1];
-  const Vec r76 = r57 * qd[1] + (r64 * t8 + (r20 * t1 + r16 * t71) + r70 * t84) + r68 * x.q[2] +
-                  r61 * c4 + r62 * s4;
-  const Vec r77 = r75 * qd[0] + (t66 * r8 + (r69 * qdd[0] - r63 * Scalar(63.701298701298704)));
-  const Vec r78 = r61 * t0 +
-                  (r58 * t4 + (r55 * t6 + r44 * t10) + t48 * r18 + (r59 * qdd[1] + t45 * r14)) +
-                  r62 * qd[1] + (t51 * r12 + t52 * r11);
-  const Vec r79 = r50 * t20 + (t21 * r35 + t31 * r17) + (r51 * t17 + t29 * r33) +
-                  (t37 * r27 + t39 * r22) + r53 * t16 + r54 * t14;
-  const Vec r80 = r68 * t0 + (r67 * qdd[1] + (r70 * t81 + r64 * t11)) + t69 * r1 - t63 * r11;
-  const Vec r81 = r75 * c2 + r70 * t82 + r76 * s2;
-  const Vec r82 = r57 * t0 + (r65 * t78 + r66 * t79) - r61 * s4 + r62 * c4 + r74 * t1;
-  const Vec r83 = r66 * t80 + r70 * t83;
-  const Vec r84 = r60 + (r59 * t15 - r58 * t14);
-  const Vec r85 = r52 + (r51 * t23 - r50 * t22);
-  const Vec r86 = r76 * qd[0] + (r73 * qdd[0] + r66 * Scalar(63.701298701298704)) - t67 * r8;
-  const Vec r87 = r55 * t10 - r44 * t6 - r58 * qdd[1] + t48 * r14 + (r59 * t4 - t45 * r18) -
-                  r61 * qd[1] + r62 * t0 + (t51 * r11 - t52 * r12);
-  const Vec r88 = r33 * t31 - r35 * t13 - t29 * r17 + r51 * t20 - r50 * t17 - t37 * r22 +
-                  t39 * r27 - r53 * t14 + r54 * t16;
-  const Vec r89 = r86 * c2 - r77 * s2;
-  const Vec r90 = r87 * c4 - r78 * s4;
-  const Vec r91 = r88 * c5 - r79 * s5;
+  const Vec r74 = r72 + (r71 - r11*Scalar(802.283317398014));
+  const Vec r75 = r60 + (r20*t0 - r67*t8) + r74*qd[1];
+  const Vec r76 = r57*qd[1] + (r64*t8 + (r20*t1 + r16*t71) + r70*t84) + r68*x.q[2] + r61*c4
+      + r62*s4;
+  const Vec r77 = r75*qd[0] + (t66*r8 + (r69*qdd[0] - r63*Scalar(63.701298701298704)));
+  const Vec r78 = r61*t0 + (r58*t4 + (r55*t6 + r44*t10) + t48*r18 + (r59*qdd[1] + t45*r14))
+      + r62*qd[1] + (t51*r12 + t52*r11);
+  const Vec r79 = r50*t20 + (t21*r35 + t31*r17) + (r51*t17 + t29*r33) + (t37*r27 + t39*r22)
+      + r53*t16 + r54*t14;
+  const Vec r80 = r68*t0 + (r67*qdd[1] + (r70*t81 + r64*t11)) + t69*r1 - t63*r11;
+  const Vec r81 = r75*c2 + r70*t82 + r76*s2;
+  const Vec r82 = r57*t0 + (r65*t78 + r66*t79) - r61*s4 + r62*c4 + r74*t1;
+  const Vec r83 = r66*t80 + r70*t83;
+  const Vec r84 = r60 + (r59*t15 - r58*t14);
+  const Vec r85 = r52 + (r51*t23 - r50*t22);
+  const Vec r86 = r76*qd[0] + (r73*qdd[0] + r66*Scalar(63.701298701298704)) - t67*r8;
+  const Vec r87 = r55*t10 - r44*t6 - r58*qdd[1] + t48*r14 + (r59*t4 - t45*r18) - r61*qd[1] + r62*t0
+      + (t51*r11 - t52*r12);
+  const Vec r88 = r33*t31 - r35*t13 - t29*r17 + r51*t20 - r50*t17 - t37*r22 + t39*r27 - r53*t14
+      + r54*t16;
+  const Vec r89 = r86*c2 - r77*s2;
+  const Vec r90 = r87*c4 - r78*s4;
+  const Vec r91 = r88*c5 - r79*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r89[0];
   dtau_dq[2] = r80[0];
@@ -3222,7 +3218,7 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r84[5];
   dtau_dqd[34] = r85[5];
   dtau_dqd[35] = r43[5];
-#elif defined(__AVX__)
+  #elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
@@ -3233,252 +3229,247 @@ void inverse_dynamics_derivatives(
   Vec r3{};
   r3[3] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
-  const Scalar t2 = t1 * qd[1];
-  const Scalar t3 = s2 * qdd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = s2*qdd[0];
   const Scalar t4 = t2 + t3;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
-                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
-  const Scalar t7 = c2 * qdd[0];
-  const Scalar t8 = t0 * x.q[2];
-  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
-  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
-                     t7 - t9 * Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1] * qd[1]);
-  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
-  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t8 = t0*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0 * s4 + c4 * qd[1];
-  const Scalar t15 = t0 * c4 - s4 * qd[1];
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t15 = t0*c4 - s4*qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
-  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
-  const Scalar t19 = t0 * qd[1];
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t19 = t0*qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Scalar t21 = t10 * s4 + t6 * c4;
+  const Scalar t21 = t10*s4 + t6*c4;
   // Link 5, outward
-  const Scalar t22 = t14 * c5 + t16 * s5;
-  const Scalar t23 = t16 * c5 - t14 * s5;
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
   const Scalar t24 = qd[4] - t15;
-  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
-  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
   const Scalar t27 = qdd[4] - t18;
-  const Scalar t28 = t22 * t23;
+  const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
-  const Scalar t30 = (t24 * t24);
-  const Scalar t31 = (t22 * t22) + t30;
-  const Scalar t32 = t10 * c4 - t6 * s4;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = t10*c4 - t6*s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Scalar t34 = t33 * Scalar(2.8044197655505076);
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23 * t24;
-  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
-                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
-  const Scalar t38 = t22 * t24;
-  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
-  const Scalar t40 = t34 * t22 - (t26 + t38);
-  const Scalar t41 = t21 * c5 - t13 * s5;
-  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
-                     t41 * Scalar(0.3160797702977073);
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29 * c5 + t31 * s5;
-  const Scalar t44 = t20 - t14 * t15;
-  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
-  const Scalar t46 = (t16 * t16);
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16*t16);
   const Scalar t47 = t25 + t36;
-  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
-  const Scalar t49 = t37 * c5 + t39 * s5;
-  const Scalar t50 = t17 + t15 * t16;
-  const Scalar t51 =
-      t49 * Scalar(0.019937600644122384) +
-      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
-  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
-  const Scalar t53 = t18 + t14 * t16;
-  const Scalar t54 = t39 * c5 - t37 * s5;
-  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
-                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14*t16;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0 * t1;
+  const Scalar t56 = t0*t1;
   const Scalar t57 = qdd[1] - t56;
-  const Scalar t58 =
-      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
-  const Scalar t59 = t31 * c5 - t29 * s5;
-  const Scalar t60 = (t0 * t0) + t11;
-  const Scalar t61 = t59 * Scalar(9.499338099020386) +
-                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
-  const Scalar t62 = t45 * c4 + t48 * s4;
-  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
-                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51 * s4 +
-                     (t6 * Scalar(81.49519703882626) -
-                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
-                     t52 * c4 - t63 * x.q[2];
-  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Scalar t69 = t58 * Scalar(0.022662);
-  const Scalar t70 = Scalar(0.022662) * x.q[2];
-  const Vec r4 = -Scalar(0.003489948) * r0;
-  const Vec r5 = -s2 * r4;
-  const Vec r6 = c2 * r4;
-  const Vec r7 = -r5 * Scalar(1.5373982649598217);
-  const Vec r8 = -Scalar(0.00536544) * r1;
-  const Vec r9 = -r7 * x.q[2];
-  const Vec r10 = r9 * Scalar(4.2236983360171765);
-  const Vec r11 = r5 - Scalar(0.022662) * r2;
-  const Vec r12 = -r11 * Scalar(125.2905745300503);
-  const Scalar t71 = t0 * Scalar(2);
-  const Vec r13 = r11 * Scalar(9.499338099020386);
-  const Vec r14 = r6 + t70 * r1;
-  const Vec r15 = -r14 * Scalar(125.2905745300503);
-  const Vec r16 = -(r15 + Scalar(4.2886030025) * r1);
-  const Vec r17 = Scalar(0.003489948) * r3 - r6;
-  const Vec r18 = r17 * Scalar(0.030652032637735575);
-  const Vec r19 = r17 * Scalar(1.5373982649598217);
-  const Vec r20 = r7 * c4 - s4 * r8;
-  const Vec r21 = r7 * s4 + c4 * r8;
-  const Scalar t72 = -t15 * Scalar(2);
-  const Vec r22 = -(r21 * Scalar(1.2240417934037098) + r11);
-  const Vec r23 = r21 * Scalar(0.019937600644122384);
-  const Vec r24 = r10 * s4 + r14 * c4;
-  const Scalar t73 = t14 * Scalar(2);
-  const Vec r25 = r24 * Scalar(9.499338099020386);
+  const Scalar t69 = t58*Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662)*x.q[2];
+  const Vec r4 = -Scalar(0.003489948)*r0;
+  const Vec r5 = -s2*r4;
+  const Vec r6 = c2*r4;
+  const Vec r7 = -r5*Scalar(1.5373982649598217);
+  const Vec r8 = -Scalar(0.00536544)*r1;
+  const Vec r9 = -r7*x.q[2];
+  const Vec r10 = r9*Scalar(4.2236983360171765);
+  const Vec r11 = r5 - Scalar(0.022662)*r2;
+  const Vec r12 = -r11*Scalar(125.2905745300503);
+  const Scalar t71 = t0*Scalar(2);
+  const Vec r13 = r11*Scalar(9.499338099020386);
+  const Vec r14 = r6 + t70*r1;
+  const Vec r15 = -r14*Scalar(125.2905745300503);
+  const Vec r16 = -(r15 + Scalar(4.2886030025)*r1);
+  const Vec r17 = Scalar(0.003489948)*r3 - r6;
+  const Vec r18 = r17*Scalar(0.030652032637735575);
+  const Vec r19 = r17*Scalar(1.5373982649598217);
+  const Vec r20 = r7*c4 - s4*r8;
+  const Vec r21 = r7*s4 + c4*r8;
+  const Scalar t72 = -t15*Scalar(2);
+  const Vec r22 = -(r21*Scalar(1.2240417934037098) + r11);
+  const Vec r23 = r21*Scalar(0.019937600644122384);
+  const Vec r24 = r10*s4 + r14*c4;
+  const Scalar t73 = t14*Scalar(2);
+  const Vec r25 = r24*Scalar(9.499338099020386);
   const Vec r26 = r24 + r21;
-  const Scalar t74 = t16 * Scalar(2);
-  const Vec r27 = r10 * c4 - r14 * s4;
-  const Vec r28 = r17 * Scalar(1.8818397294171718) - r20 - r27;
-  const Vec r29 = r27 * Scalar(9.499338099020386);
-  const Vec r30 = -r20 * Scalar(19.54835681696189);
-  const Vec r31 = -Scalar(0.1048855356) * r0;
-  const Vec r32 = r30 * Scalar(0.3160797702977073);
-  const Vec r33 = r31 * Scalar(0.3160797702977073);
-  const Vec r34 = -r30 * Scalar(0.0010199118437833482);
-  const Vec r35 = -r31 * Scalar(0.0010199118437833482);
-  const Vec r36 = r23 * s5 + r18 * c5;
-  const Vec r37 = -(r36 * Scalar(3.7392263540673434) + r34);
+  const Scalar t74 = t16*Scalar(2);
+  const Vec r27 = r10*c4 - r14*s4;
+  const Vec r28 = r17*Scalar(1.8818397294171718) - r20 - r27;
+  const Vec r29 = r27*Scalar(9.499338099020386);
+  const Vec r30 = -r20*Scalar(19.54835681696189);
+  const Vec r31 = -Scalar(0.1048855356)*r0;
+  const Vec r32 = r30*Scalar(0.3160797702977073);
+  const Vec r33 = r31*Scalar(0.3160797702977073);
+  const Vec r34 = -r30*Scalar(0.0010199118437833482);
+  const Vec r35 = -r31*Scalar(0.0010199118437833482);
+  const Vec r36 = r23*s5 + r18*c5;
+  const Vec r37 = -(r36*Scalar(3.7392263540673434) + r34);
   const Vec r38 = -r35;
-  const Vec r39 = r23 * c5 - r18 * s5;
-  const Scalar t75 = t23 * Scalar(2);
-  const Vec r40 = r25 - r39 * Scalar(984.2161235440387);
-  const Vec r41 = r36 * Scalar(2.8044197655505076);
-  const Vec r42 = Scalar(0.0003) * r1;
-  const Vec r43 = r39 * t24 + r34 * t22;
-  const Vec r44 = t22 * r35;
-  const Vec r45 = r43 * Scalar(2.8044197655505076);
-  const Vec r46 = r44 * Scalar(2.8044197655505076);
-  const Vec r47 = r39 * Scalar(309.90891244601494);
-  const Vec r48 = r29 * s5 + r13 * c5;
-  const Scalar t76 = t22 * Scalar(2);
+  const Vec r39 = r23*c5 - r18*s5;
+  const Scalar t75 = t23*Scalar(2);
+  const Vec r40 = r25 - r39*Scalar(984.2161235440387);
+  const Vec r41 = r36*Scalar(2.8044197655505076);
+  const Vec r42 = Scalar(0.0003)*r1;
+  const Vec r43 = r39*t24 + r34*t22;
+  const Vec r44 = t22*r35;
+  const Vec r45 = r43*Scalar(2.8044197655505076);
+  const Vec r46 = r44*Scalar(2.8044197655505076);
+  const Vec r47 = r39*Scalar(309.90891244601494);
+  const Vec r48 = r29*s5 + r13*c5;
+  const Scalar t76 = t22*Scalar(2);
   const Vec r49 = r48 - r39;
-  const Scalar t77 = t24 * Scalar(2);
-  const Vec r50 = r29 * c5 + (r36 - r13 * s5);
+  const Scalar t77 = t24*Scalar(2);
+  const Vec r50 = r29*c5 + (r36 - r13*s5);
   const Vec r51 = r50 + r30;
-  const Vec r52 = -(r50 + r30 * Scalar(1.0038136812451002));
-  const Vec r53 = -r31 * Scalar(1.0038136812451002);
+  const Vec r52 = -(r50 + r30*Scalar(1.0038136812451002));
+  const Vec r53 = -r31*Scalar(1.0038136812451002);
   const Vec r54 = r41 - r34;
   const Vec r55 = r42 - r35;
-  const Vec r56 = r25 - r39 * Scalar(980.4768971899714);
-  const Vec r57 = r37 * t22 + r39 * t34 + r40 * t23 + r49 * t77;
-  const Vec r58 = t22 * r38;
-  const Vec r59 = r40 * t24 + r39 * t75 + (r45 + r56 * qd[4]) + r51 * t22;
-  const Vec r60 = r46 + t22 * r31;
-  const Vec r61 = r37 * t24 + t34 * r34 + (r48 * t76 - r54 * qd[4]) + r51 * t23;
-  const Vec r62 = t34 * r35 + (t23 * r31 + (t24 * r38 - r55 * qd[4]));
-  const Vec r63 = r32 * c5 - r17;
-  const Vec r64 = c5 * r33;
-  const Vec r65 = r54 * c5 + r28 + r56 * s5;
-  const Vec r66 = c5 * r55;
-  const Vec r67 = r6 * Scalar(4.584595529790128) - r65;
+  const Vec r56 = r25 - r39*Scalar(980.4768971899714);
+  const Vec r57 = r37*t22 + r39*t34 + r40*t23 + r49*t77;
+  const Vec r58 = t22*r38;
+  const Vec r59 = r40*t24 + r39*t75 + (r45 + r56*qd[4]) + r51*t22;
+  const Vec r60 = r46 + t22*r31;
+  const Vec r61 = r37*t24 + t34*r34 + (r48*t76 - r54*qd[4]) + r51*t23;
+  const Vec r62 = t34*r35 + (t23*r31 + (t24*r38 - r55*qd[4]));
+  const Vec r63 = r32*c5 - r17;
+  const Vec r64 = c5*r33;
+  const Vec r65 = r54*c5 + r28 + r56*s5;
+  const Vec r66 = c5*r55;
+  const Vec r67 = r6*Scalar(4.584595529790128) - r65;
   const Vec r68 = -r66;
   const Vec r69 = r19 - r52;
   const Vec r70 = -r53;
-  const Vec r71 = r22 - r54 * s5 + r56 * c5;
-  const Vec r72 = -s5 * r55;
-  const Vec r73 = r59 * c5 + (r22 * t15 + r19 * t14 + r26 * t74) + r61 * s5;
-  const Vec r74 = r62 * s5 + r60 * c5;
-  const Vec r75 = r22 * t16 + r21 * t72 - r28 * t14 - r57 + r71 * qd[3];
-  const Vec r76 = r72 * qd[3] - r58;
-  const Vec r77 = r24 * t73 + r19 * t16 - r28 * t15 - r69 * qd[3] - r59 * s5 + r61 * c5;
-  const Vec r78 = r62 * c5 - (r60 * s5 + r70 * qd[3]);
-  const Vec r79 = r21 * Scalar(0.6504495437466452) + r11 * Scalar(43.96699320448327) - r32 * s5;
-  const Vec r80 = -s5 * r33;
-  const Vec r81 = r79 * Scalar(6.4935064935064934);
-  const Vec r82 = r80 * Scalar(6.4935064935064934);
-  const Vec r83 = r81 * x.q[2] + r12;
-  const Vec r84 = r82 * x.q[2];
-  const Scalar t78 = Scalar(2) * qd[1];
-  const Vec r85 =
-      r47 * c4 - (r14 * Scalar(43.96699320448327) + r8 * Scalar(81.49519703882626)) + r63 * s4;
-  const Vec r86 = r64 * s4;
-  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
-  const Vec r87 = -r85 * Scalar(6.4935064935064934);
-  const Vec r88 = -r86 * Scalar(6.4935064935064934);
-  const Vec r89 = r81 * t0 - r87 * t1;
-  const Vec r90 = r82 * t0 - r88 * t1;
+  const Vec r71 = r22 - r54*s5 + r56*c5;
+  const Vec r72 = -s5*r55;
+  const Vec r73 = r59*c5 + (r22*t15 + r19*t14 + r26*t74) + r61*s5;
+  const Vec r74 = r62*s5 + r60*c5;
+  const Vec r75 = r22*t16 + r21*t72 - r28*t14 - r57 + r71*qd[3];
+  const Vec r76 = r72*qd[3] - r58;
+  const Vec r77 = r24*t73 + r19*t16 - r28*t15 - r69*qd[3] - r59*s5 + r61*c5;
+  const Vec r78 = r62*c5 - (r60*s5 + r70*qd[3]);
+  const Vec r79 = r21*Scalar(0.6504495437466452) + r11*Scalar(43.96699320448327) - r32*s5;
+  const Vec r80 = -s5*r33;
+  const Vec r81 = r79*Scalar(6.4935064935064934);
+  const Vec r82 = r80*Scalar(6.4935064935064934);
+  const Vec r83 = r81*x.q[2] + r12;
+  const Vec r84 = r82*x.q[2];
+  const Scalar t78 = Scalar(2)*qd[1];
+  const Vec r85 = r47*c4 - (r14*Scalar(43.96699320448327) + r8*Scalar(81.49519703882626)) + r63*s4;
+  const Vec r86 = r64*s4;
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r87 = -r85*Scalar(6.4935064935064934);
+  const Vec r88 = -r86*Scalar(6.4935064935064934);
+  const Vec r89 = r81*t0 - r87*t1;
+  const Vec r90 = r82*t0 - r88*t1;
   const Vec r91 = r65 + r85;
   const Vec r92 = r86 + r66;
-  const Vec r93 =
-      r9 * Scalar(185.70331603745453) + r7 * Scalar(81.49519703882626) - r47 * s4 + r63 * c4;
-  const Vec r94 = r64 * c4;
-  const Scalar t81 = t5 * Scalar(6.4935064935064934);
-  const Scalar t82 = -Scalar(2) * qd[0];
-  const Scalar t83 = t0 * Scalar(12.987012987012987);
-  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
-  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
-  const Vec r95 = r93 * t85 - r9 * Scalar(529.1895911612095);
-  const Vec r96 = r94 * t85;
-  const Vec r97 = r69 * c4 - r7 * Scalar(799.301269327399) + r71 * s4 + r95;
-  const Vec r98 = r72 * s4 + c4 * r70 + r96;
+  const Vec r93 = r9*Scalar(185.70331603745453) + r7*Scalar(81.49519703882626) - r47*s4 + r63*c4;
+  const Vec r94 = r64*c4;
+  const Scalar t81 = t5*Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2)*qd[0];
+  const Scalar t83 = t0*Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934)*x.q[2];
+  const Vec r95 = r93*t85 - r9*Scalar(529.1895911612095);
+  const Vec r96 = r94*t85;
+  const Vec r97 = r69*c4 - r7*Scalar(799.301269327399) + r71*s4 + r95;
+  const Vec r98 = r72*s4 + c4*r70 + r96;
   const Vec r99 = r97 + r79;
   const Vec r100 = r98 + r80;
-  const Vec r101 = r97 + (r95 - r7 * Scalar(802.283317398014));
+  const Vec r101 = r97 + (r95 - r7*Scalar(802.283317398014));
   const Vec r102 = r98 + r96;
-  const Vec r103 = r101 * qd[1] + (r73 + (r16 * t0 - r87 * t8));
-  const Vec r104 = r74 + (r102 * qd[1] - r88 * t8);
-  const Vec r105 = r67 * qd[1] + (r93 * t84 + (r81 * t8 + (r16 * t1 + r12 * t71))) + r89 * x.q[2] +
-                   r75 * c4 + r77 * s4;
-  const Vec r106 = r78 * s4 + (r76 * c4 + (r90 * x.q[2] + (r82 * t8 + r68 * qd[1] + r94 * t84)));
-  const Vec r107 = r103 * qd[0] + (t66 * r4 + (r91 * qdd[0] - r79 * Scalar(63.701298701298704)));
-  const Vec r108 = r104 * qd[0] + (r92 * qdd[0] - r80 * Scalar(63.701298701298704));
-  const Vec r109 = r75 * t0 +
-                   (r69 * t4 + (r47 * t10 + r63 * t6) + t48 * r14 + (r71 * qdd[1] + t45 * r10)) +
-                   r77 * qd[1] + (t51 * r8 + t52 * r7);
-  const Vec r110 = r78 * qd[1] + (r76 * t0 + (t6 * r64 + (t4 * r70 + r72 * qdd[1])));
-  const Vec r111 = r54 * t20 + t29 * r29 + (r56 * t17 + (t21 * r32 + t31 * r13)) + t37 * r23 +
-                   t39 * r18 + r59 * t16 + r61 * t14;
-  const Vec r112 = r60 * t16 + t20 * r55 + t21 * r33 + r62 * t14;
-  const Vec r113 = r89 * t0 + (r87 * qdd[1] + (r93 * t81 + r81 * t11)) + t69 * r1 - t63 * r7;
-  const Vec r114 = r90 * t0 + (r88 * qdd[1] + r82 * t11) + t81 * r94;
-  const Vec r115 = r103 * c2 + r93 * t82 + r105 * s2;
-  const Vec r116 = r104 * c2 + r94 * t82 + r106 * s2;
-  const Vec r117 = r101 * t1 + (r67 * t0 + (r83 * t78 + r85 * t79) - r75 * s4) + r77 * c4;
-  const Vec r118 = r78 * c4 + (r102 * t1 + (r84 * t78 + (r86 * t79 + r68 * t0)) - r76 * s4);
-  const Vec r119 = r85 * t80 + r93 * t83;
-  const Vec r120 = r86 * t80 + r94 * t83;
-  const Vec r121 = r73 + (r71 * t15 - r69 * t14);
-  const Vec r122 = r74 + (t15 * r72 - t14 * r70);
-  const Vec r123 = r57 + (r56 * t23 - r54 * t22);
-  const Vec r124 = r58 - t22 * r55;
-  const Vec r125 = r105 * qd[0] + (r99 * qdd[0] + r85 * Scalar(63.701298701298704)) - t67 * r4;
-  const Vec r126 = r106 * qd[0] + (r100 * qdd[0] + r86 * Scalar(63.701298701298704));
-  const Vec r127 = r63 * t10 - r47 * t6 - r69 * qdd[1] + t48 * r10 + (r71 * t4 - t45 * r14) -
-                   r75 * qd[1] + r77 * t0 + (t51 * r7 - t52 * r8);
-  const Vec r128 = r78 * t0 + (t10 * r64 + (t4 * r72 - r70 * qdd[1]) - r76 * qd[1]);
-  const Vec r129 = r29 * t31 - r32 * t13 - t29 * r13 - r54 * t17 + r56 * t20 - t37 * r18 +
-                   t39 * r23 - r59 * t14 + r61 * t16;
-  const Vec r130 = r62 * t16 - (r60 * t14 + (t13 * r33 + t17 * r55));
-  const Vec r131 = r125 * c2 - r107 * s2;
-  const Vec r132 = r126 * c2 - r108 * s2;
-  const Vec r133 = r127 * c4 - r109 * s4;
-  const Vec r134 = r128 * c4 - r110 * s4;
-  const Vec r135 = r129 * c5 - r111 * s5;
-  const Vec r136 = r130 * c5 - r112 * s5;
+  const Vec r103 = r101*qd[1] + (r73 + (r16*t0 - r87*t8));
+  const Vec r104 = r74 + (r102*qd[1] - r88*t8);
+  const Vec r105 = r67*qd[1] + (r93*t84 + (r81*t8 + (r16*t1 + r12*t71))) + r89*x.q[2] + r75*c4
+      + r77*s4;
+  const Vec r106 = r78*s4 + (r76*c4 + (r90*x.q[2] + (r82*t8 + r68*qd[1] + r94*t84)));
+  const Vec r107 = r103*qd[0] + (t66*r4 + (r91*qdd[0] - r79*Scalar(63.701298701298704)));
+  const Vec r108 = r104*qd[0] + (r92*qdd[0] - r80*Scalar(63.701298701298704));
+  const Vec r109 = r75*t0 + (r69*t4 + (r47*t10 + r63*t6) + t48*r14 + (r71*qdd[1] + t45*r10))
+      + r77*qd[1] + (t51*r8 + t52*r7);
+  const Vec r110 = r78*qd[1] + (r76*t0 + (t6*r64 + (t4*r70 + r72*qdd[1])));
+  const Vec r111 = r54*t20 + t29*r29 + (r56*t17 + (t21*r32 + t31*r13)) + t37*r23 + t39*r18 + r59*t16
+      + r61*t14;
+  const Vec r112 = r60*t16 + t20*r55 + t21*r33 + r62*t14;
+  const Vec r113 = r89*t0 + (r87*qdd[1] + (r93*t81 + r81*t11)) + t69*r1 - t63*r7;
+  const Vec r114 = r90*t0 + (r88*qdd[1] + r82*t11) + t81*r94;
+  const Vec r115 = r103*c2 + r93*t82 + r105*s2;
+  const Vec r116 = r104*c2 + r94*t82 + r106*s2;
+  const Vec r117 = r101*t1 + (r67*t0 + (r83*t78 + r85*t79) - r75*s4) + r77*c4;
+  const Vec r118 = r78*c4 + (r102*t1 + (r84*t78 + (r86*t79 + r68*t0)) - r76*s4);
+  const Vec r119 = r85*t80 + r93*t83;
+  const Vec r120 = r86*t80 + r94*t83;
+  const Vec r121 = r73 + (r71*t15 - r69*t14);
+  const Vec r122 = r74 + (t15*r72 - t14*r70);
+  const Vec r123 = r57 + (r56*t23 - r54*t22);
+  const Vec r124 = r58 - t22*r55;
+  const Vec r125 = r105*qd[0] + (r99*qdd[0] + r85*Scalar(63.701298701298704)) - t67*r4;
+  const Vec r126 = r106*qd[0] + (r100*qdd[0] + r86*Scalar(63.701298701298704));
+  const Vec r127 = r63*t10 - r47*t6 - r69*qdd[1] + t48*r10 + (r71*t4 - t45*r14) - r75*qd[1] + r77*t0
+      + (t51*r7 - t52*r8);
+  const Vec r128 = r78*t0 + (t10*r64 + (t4*r72 - r70*qdd[1]) - r76*qd[1]);
+  const Vec r129 = r29*t31 - r32*t13 - t29*r13 - r54*t17 + r56*t20 - t37*r18 + t39*r23 - r59*t14
+      + r61*t16;
+  const Vec r130 = r62*t16 - (r60*t14 + (t13*r33 + t17*r55));
+  const Vec r131 = r125*c2 - r107*s2;
+  const Vec r132 = r126*c2 - r108*s2;
+  const Vec r133 = r127*c4 - r109*s4;
+  const Vec r134 = r128*c4 - r110*s4;
+  const Vec r135 = r129*c5 - r111*s5;
+  const Vec r136 = r130*c5 - r112*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r131[0];
   dtau_dq[2] = r113[0];
@@ -3551,326 +3542,315 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r122[1];
   dtau_dqd[34] = r124[1];
   dtau_dqd[35] = r46[1];
-#else
+  #else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
-  const Scalar t2 = t1 * qd[1];
-  const Scalar t3 = s2 * qdd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = s2*qdd[0];
   const Scalar t4 = t2 + t3;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
-                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
-  const Scalar t7 = c2 * qdd[0];
-  const Scalar t8 = t0 * x.q[2];
-  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
-  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
-                     t7 - t9 * Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1] * qd[1]);
-  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
-  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t8 = t0*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0 * s4 + c4 * qd[1];
-  const Scalar t15 = t0 * c4 - s4 * qd[1];
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t15 = t0*c4 - s4*qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
-  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
-  const Scalar t19 = t0 * qd[1];
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t19 = t0*qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Scalar t21 = t10 * s4 + t6 * c4;
+  const Scalar t21 = t10*s4 + t6*c4;
   // Link 5, outward
-  const Scalar t22 = t14 * c5 + t16 * s5;
-  const Scalar t23 = t16 * c5 - t14 * s5;
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
   const Scalar t24 = qd[4] - t15;
-  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
-  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
   const Scalar t27 = qdd[4] - t18;
-  const Scalar t28 = t22 * t23;
+  const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
-  const Scalar t30 = (t24 * t24);
-  const Scalar t31 = (t22 * t22) + t30;
-  const Scalar t32 = t10 * c4 - t6 * s4;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = t10*c4 - t6*s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Scalar t34 = t33 * Scalar(2.8044197655505076);
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23 * t24;
-  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
-                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
-  const Scalar t38 = t22 * t24;
-  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
-  const Scalar t40 = t34 * t22 - (t26 + t38);
-  const Scalar t41 = t21 * c5 - t13 * s5;
-  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
-                     t41 * Scalar(0.3160797702977073);
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29 * c5 + t31 * s5;
-  const Scalar t44 = t20 - t14 * t15;
-  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
-  const Scalar t46 = (t16 * t16);
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16*t16);
   const Scalar t47 = t25 + t36;
-  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
-  const Scalar t49 = t37 * c5 + t39 * s5;
-  const Scalar t50 = t17 + t15 * t16;
-  const Scalar t51 =
-      t49 * Scalar(0.019937600644122384) +
-      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
-  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
-  const Scalar t53 = t18 + t14 * t16;
-  const Scalar t54 = t39 * c5 - t37 * s5;
-  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
-                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14*t16;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0 * t1;
+  const Scalar t56 = t0*t1;
   const Scalar t57 = qdd[1] - t56;
-  const Scalar t58 =
-      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
-  const Scalar t59 = t31 * c5 - t29 * s5;
-  const Scalar t60 = (t0 * t0) + t11;
-  const Scalar t61 = t59 * Scalar(9.499338099020386) +
-                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
-  const Scalar t62 = t45 * c4 + t48 * s4;
-  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
-                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51 * s4 +
-                     (t6 * Scalar(81.49519703882626) -
-                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
-                     t52 * c4 - t63 * x.q[2];
-  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Scalar t69 = t58 * Scalar(0.022662);
-  const Scalar t70 = Scalar(0.022662) * x.q[2];
-  const Vec r2 = -Scalar(0.003489948) * r0;
-  const Vec r3 = -s2 * r2;
-  const Vec r4 = c2 * r2;
-  const Vec r5 = -r3 * Scalar(1.5373982649598217);
-  const Vec r6 = -Scalar(0.00536544) * r1;
-  const Vec r7 = -r5 * x.q[2];
-  const Vec r8 = r7 * Scalar(4.2236983360171765);
-  const Vec r9 = -Scalar(0.022662) * r0;
-  const Vec r10 = -r3 * Scalar(125.2905745300503);
-  const Vec r11 = -r9 * Scalar(125.2905745300503);
-  const Scalar t71 = t0 * Scalar(2);
-  const Vec r12 = r3 * Scalar(9.499338099020386);
-  const Vec r13 = r9 * Scalar(9.499338099020386);
-  const Vec r14 = r4 + t70 * r1;
-  const Vec r15 = -r14 * Scalar(125.2905745300503);
-  const Vec r16 = -(r15 + Scalar(4.2886030025) * r1);
+  const Scalar t69 = t58*Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662)*x.q[2];
+  const Vec r2 = -Scalar(0.003489948)*r0;
+  const Vec r3 = -s2*r2;
+  const Vec r4 = c2*r2;
+  const Vec r5 = -r3*Scalar(1.5373982649598217);
+  const Vec r6 = -Scalar(0.00536544)*r1;
+  const Vec r7 = -r5*x.q[2];
+  const Vec r8 = r7*Scalar(4.2236983360171765);
+  const Vec r9 = -Scalar(0.022662)*r0;
+  const Vec r10 = -r3*Scalar(125.2905745300503);
+  const Vec r11 = -r9*Scalar(125.2905745300503);
+  const Scalar t71 = t0*Scalar(2);
+  const Vec r12 = r3*Scalar(9.499338099020386);
+  const Vec r13 = r9*Scalar(9.499338099020386);
+  const Vec r14 = r4 + t70*r1;
+  const Vec r15 = -r14*Scalar(125.2905745300503);
+  const Vec r16 = -(r15 + Scalar(4.2886030025)*r1);
   const Vec r17 = -r4;
-  const Vec r18 = Scalar(0.003489948) * r1;
-  const Vec r19 = r17 * Scalar(0.030652032637735575);
-  const Vec r20 = r18 * Scalar(0.030652032637735575);
-  const Vec r21 = r17 * Scalar(1.5373982649598217);
-  const Vec r22 = r18 * Scalar(1.5373982649598217);
-  const Vec r23 = r5 * c4 - s4 * r6;
-  const Vec r24 = r5 * s4 + c4 * r6;
-  const Scalar t72 = -t15 * Scalar(2);
-  const Vec r25 = -(r24 * Scalar(1.2240417934037098) + r3);
+  const Vec r18 = Scalar(0.003489948)*r1;
+  const Vec r19 = r17*Scalar(0.030652032637735575);
+  const Vec r20 = r18*Scalar(0.030652032637735575);
+  const Vec r21 = r17*Scalar(1.5373982649598217);
+  const Vec r22 = r18*Scalar(1.5373982649598217);
+  const Vec r23 = r5*c4 - s4*r6;
+  const Vec r24 = r5*s4 + c4*r6;
+  const Scalar t72 = -t15*Scalar(2);
+  const Vec r25 = -(r24*Scalar(1.2240417934037098) + r3);
   const Vec r26 = -r9;
-  const Vec r27 = r24 * Scalar(0.019937600644122384);
-  const Vec r28 = r8 * s4 + r14 * c4;
-  const Scalar t73 = t14 * Scalar(2);
-  const Vec r29 = r28 * Scalar(9.499338099020386);
+  const Vec r27 = r24*Scalar(0.019937600644122384);
+  const Vec r28 = r8*s4 + r14*c4;
+  const Scalar t73 = t14*Scalar(2);
+  const Vec r29 = r28*Scalar(9.499338099020386);
   const Vec r30 = r28 + r24;
-  const Scalar t74 = t16 * Scalar(2);
-  const Vec r31 = r8 * c4 - r14 * s4;
-  const Vec r32 = r17 * Scalar(1.8818397294171718) - r23 - r31;
-  const Vec r33 = r18 * Scalar(1.8818397294171718);
-  const Vec r34 = r31 * Scalar(9.499338099020386);
-  const Vec r35 = -r23 * Scalar(19.54835681696189);
-  const Vec r36 = -Scalar(0.1048855356) * r0;
-  const Vec r37 = r35 * Scalar(0.3160797702977073);
-  const Vec r38 = r36 * Scalar(0.3160797702977073);
-  const Vec r39 = -r35 * Scalar(0.0010199118437833482);
-  const Vec r40 = -r36 * Scalar(0.0010199118437833482);
-  const Vec r41 = r27 * s5 + r19 * c5;
-  const Vec r42 = c5 * r20;
-  const Vec r43 = -(r41 * Scalar(3.7392263540673434) + r39);
-  const Vec r44 = -r42 * Scalar(3.7392263540673434);
+  const Scalar t74 = t16*Scalar(2);
+  const Vec r31 = r8*c4 - r14*s4;
+  const Vec r32 = r17*Scalar(1.8818397294171718) - r23 - r31;
+  const Vec r33 = r18*Scalar(1.8818397294171718);
+  const Vec r34 = r31*Scalar(9.499338099020386);
+  const Vec r35 = -r23*Scalar(19.54835681696189);
+  const Vec r36 = -Scalar(0.1048855356)*r0;
+  const Vec r37 = r35*Scalar(0.3160797702977073);
+  const Vec r38 = r36*Scalar(0.3160797702977073);
+  const Vec r39 = -r35*Scalar(0.0010199118437833482);
+  const Vec r40 = -r36*Scalar(0.0010199118437833482);
+  const Vec r41 = r27*s5 + r19*c5;
+  const Vec r42 = c5*r20;
+  const Vec r43 = -(r41*Scalar(3.7392263540673434) + r39);
+  const Vec r44 = -r42*Scalar(3.7392263540673434);
   const Vec r45 = -r40;
-  const Vec r46 = r27 * c5 - r19 * s5;
-  const Vec r47 = -s5 * r20;
-  const Scalar t75 = t23 * Scalar(2);
-  const Vec r48 = r29 - r46 * Scalar(984.2161235440387);
-  const Vec r49 = -r47 * Scalar(984.2161235440387);
-  const Vec r50 = r41 * Scalar(2.8044197655505076);
-  const Vec r51 = r42 * Scalar(2.8044197655505076);
-  const Vec r52 = Scalar(0.0003) * r1;
-  const Vec r53 = r46 * t24 + r39 * t22;
-  const Vec r54 = t24 * r47;
-  const Vec r55 = t22 * r40;
-  const Vec r56 = r53 * Scalar(2.8044197655505076);
-  const Vec r57 = r54 * Scalar(2.8044197655505076);
-  const Vec r58 = r55 * Scalar(2.8044197655505076);
-  const Vec r59 = r46 * Scalar(309.90891244601494);
-  const Vec r60 = r47 * Scalar(309.90891244601494);
-  const Vec r61 = r34 * s5 + r12 * c5;
-  const Vec r62 = c5 * r13;
-  const Scalar t76 = t22 * Scalar(2);
+  const Vec r46 = r27*c5 - r19*s5;
+  const Vec r47 = -s5*r20;
+  const Scalar t75 = t23*Scalar(2);
+  const Vec r48 = r29 - r46*Scalar(984.2161235440387);
+  const Vec r49 = -r47*Scalar(984.2161235440387);
+  const Vec r50 = r41*Scalar(2.8044197655505076);
+  const Vec r51 = r42*Scalar(2.8044197655505076);
+  const Vec r52 = Scalar(0.0003)*r1;
+  const Vec r53 = r46*t24 + r39*t22;
+  const Vec r54 = t24*r47;
+  const Vec r55 = t22*r40;
+  const Vec r56 = r53*Scalar(2.8044197655505076);
+  const Vec r57 = r54*Scalar(2.8044197655505076);
+  const Vec r58 = r55*Scalar(2.8044197655505076);
+  const Vec r59 = r46*Scalar(309.90891244601494);
+  const Vec r60 = r47*Scalar(309.90891244601494);
+  const Vec r61 = r34*s5 + r12*c5;
+  const Vec r62 = c5*r13;
+  const Scalar t76 = t22*Scalar(2);
   const Vec r63 = r61 - r46;
   const Vec r64 = r62 - r47;
-  const Scalar t77 = t24 * Scalar(2);
-  const Vec r65 = r34 * c5 + (r41 - r12 * s5);
-  const Vec r66 = r42 - s5 * r13;
+  const Scalar t77 = t24*Scalar(2);
+  const Vec r65 = r34*c5 + (r41 - r12*s5);
+  const Vec r66 = r42 - s5*r13;
   const Vec r67 = r65 + r35;
-  const Vec r68 = -(r65 + r35 * Scalar(1.0038136812451002));
+  const Vec r68 = -(r65 + r35*Scalar(1.0038136812451002));
   const Vec r69 = -r66;
-  const Vec r70 = -r36 * Scalar(1.0038136812451002);
+  const Vec r70 = -r36*Scalar(1.0038136812451002);
   const Vec r71 = r50 - r39;
   const Vec r72 = r52 - r40;
-  const Vec r73 = r29 - r46 * Scalar(980.4768971899714);
-  const Vec r74 = -r47 * Scalar(980.4768971899714);
-  const Vec r75 = r43 * t22 + r46 * t34 + r48 * t23 + r63 * t77;
-  const Vec r76 = t22 * r44 + t23 * r49 + t77 * r64 + t34 * r47;
-  const Vec r77 = t22 * r45;
-  const Vec r78 = r48 * t24 + r46 * t75 + (r56 + r73 * qd[4]) + r67 * t22;
-  const Vec r79 = r57 + t22 * r66 + (t24 * r49 + r74 * qd[4]) + t75 * r47;
-  const Vec r80 = r58 + t22 * r36;
-  const Vec r81 = r43 * t24 + t34 * r39 + (r61 * t76 - r71 * qd[4]) + r67 * t23;
-  const Vec r82 = t23 * r66 + (t24 * r44 - r51 * qd[4]) + t76 * r62;
-  const Vec r83 = t34 * r40 + (t23 * r36 + (t24 * r45 - r72 * qd[4]));
-  const Vec r84 = r37 * c5 - r17;
+  const Vec r73 = r29 - r46*Scalar(980.4768971899714);
+  const Vec r74 = -r47*Scalar(980.4768971899714);
+  const Vec r75 = r43*t22 + r46*t34 + r48*t23 + r63*t77;
+  const Vec r76 = t22*r44 + t23*r49 + t77*r64 + t34*r47;
+  const Vec r77 = t22*r45;
+  const Vec r78 = r48*t24 + r46*t75 + (r56 + r73*qd[4]) + r67*t22;
+  const Vec r79 = r57 + t22*r66 + (t24*r49 + r74*qd[4]) + t75*r47;
+  const Vec r80 = r58 + t22*r36;
+  const Vec r81 = r43*t24 + t34*r39 + (r61*t76 - r71*qd[4]) + r67*t23;
+  const Vec r82 = t23*r66 + (t24*r44 - r51*qd[4]) + t76*r62;
+  const Vec r83 = t34*r40 + (t23*r36 + (t24*r45 - r72*qd[4]));
+  const Vec r84 = r37*c5 - r17;
   const Vec r85 = -r18;
-  const Vec r86 = c5 * r38;
-  const Vec r87 = r71 * c5 + r32 + r73 * s5;
-  const Vec r88 = r51 * c5 + r33 + r74 * s5;
-  const Vec r89 = c5 * r72;
-  const Vec r90 = r4 * Scalar(4.584595529790128) - r87;
+  const Vec r86 = c5*r38;
+  const Vec r87 = r71*c5 + r32 + r73*s5;
+  const Vec r88 = r51*c5 + r33 + r74*s5;
+  const Vec r89 = c5*r72;
+  const Vec r90 = r4*Scalar(4.584595529790128) - r87;
   const Vec r91 = -r88;
   const Vec r92 = -r89;
   const Vec r93 = r21 - r68;
   const Vec r94 = r22 - r69;
   const Vec r95 = -r70;
-  const Vec r96 = r25 - r71 * s5 + r73 * c5;
-  const Vec r97 = r26 - r51 * s5 + r74 * c5;
-  const Vec r98 = -s5 * r72;
-  const Vec r99 = r78 * c5 + (r25 * t15 + t14 * r21 + r30 * t74) + r81 * s5;
-  const Vec r100 = r79 * c5 + (r82 * s5 + (t14 * r22 + t15 * r26));
-  const Vec r101 = r83 * s5 + r80 * c5;
-  const Vec r102 = r25 * t16 + r24 * t72 - r32 * t14 - r75 + r96 * qd[3];
-  const Vec r103 = r97 * qd[3] + (t16 * r26 - t14 * r33) - r76;
-  const Vec r104 = r98 * qd[3] - r77;
-  const Vec r105 = r28 * t73 + r21 * t16 - r32 * t15 - r93 * qd[3] - r78 * s5 + r81 * c5;
-  const Vec r106 = r82 * c5 + (t16 * r22 - r94 * qd[3] - t15 * r33) - r79 * s5;
-  const Vec r107 = r83 * c5 - (r80 * s5 + r95 * qd[3]);
-  const Vec r108 = r24 * Scalar(0.6504495437466452) + r3 * Scalar(43.96699320448327) - r37 * s5;
-  const Vec r109 = r9 * Scalar(43.96699320448327);
-  const Vec r110 = -s5 * r38;
-  const Vec r111 = r108 * Scalar(6.4935064935064934);
-  const Vec r112 = r109 * Scalar(6.4935064935064934);
-  const Vec r113 = r110 * Scalar(6.4935064935064934);
-  const Vec r114 = r111 * x.q[2] + r10;
-  const Vec r115 = r112 * x.q[2] + r11;
-  const Vec r116 = r113 * x.q[2];
-  const Scalar t78 = Scalar(2) * qd[1];
-  const Vec r117 =
-      r59 * c4 - (r14 * Scalar(43.96699320448327) + r6 * Scalar(81.49519703882626)) + r84 * s4;
-  const Vec r118 = r60 * c4 + s4 * r85;
-  const Vec r119 = r86 * s4;
-  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
-  const Vec r120 = -r117 * Scalar(6.4935064935064934);
-  const Vec r121 = -r118 * Scalar(6.4935064935064934);
-  const Vec r122 = -r119 * Scalar(6.4935064935064934);
-  const Vec r123 = r111 * t0 - r120 * t1;
-  const Vec r124 = t0 * r112 - r121 * t1;
-  const Vec r125 = r113 * t0 - r122 * t1;
+  const Vec r96 = r25 - r71*s5 + r73*c5;
+  const Vec r97 = r26 - r51*s5 + r74*c5;
+  const Vec r98 = -s5*r72;
+  const Vec r99 = r78*c5 + (r25*t15 + t14*r21 + r30*t74) + r81*s5;
+  const Vec r100 = r79*c5 + (r82*s5 + (t14*r22 + t15*r26));
+  const Vec r101 = r83*s5 + r80*c5;
+  const Vec r102 = r25*t16 + r24*t72 - r32*t14 - r75 + r96*qd[3];
+  const Vec r103 = r97*qd[3] + (t16*r26 - t14*r33) - r76;
+  const Vec r104 = r98*qd[3] - r77;
+  const Vec r105 = r28*t73 + r21*t16 - r32*t15 - r93*qd[3] - r78*s5 + r81*c5;
+  const Vec r106 = r82*c5 + (t16*r22 - r94*qd[3] - t15*r33) - r79*s5;
+  const Vec r107 = r83*c5 - (r80*s5 + r95*qd[3]);
+  const Vec r108 = r24*Scalar(0.6504495437466452) + r3*Scalar(43.96699320448327) - r37*s5;
+  const Vec r109 = r9*Scalar(43.96699320448327);
+  const Vec r110 = -s5*r38;
+  const Vec r111 = r108*Scalar(6.4935064935064934);
+  const Vec r112 = r109*Scalar(6.4935064935064934);
+  const Vec r113 = r110*Scalar(6.4935064935064934);
+  const Vec r114 = r111*x.q[2] + r10;
+  const Vec r115 = r112*x.q[2] + r11;
+  const Vec r116 = r113*x.q[2];
+  const Scalar t78 = Scalar(2)*qd[1];
+  const Vec r117 = r59*c4 - (r14*Scalar(43.96699320448327) + r6*Scalar(81.49519703882626)) + r84*s4;
+  const Vec r118 = r60*c4 + s4*r85;
+  const Vec r119 = r86*s4;
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r120 = -r117*Scalar(6.4935064935064934);
+  const Vec r121 = -r118*Scalar(6.4935064935064934);
+  const Vec r122 = -r119*Scalar(6.4935064935064934);
+  const Vec r123 = r111*t0 - r120*t1;
+  const Vec r124 = t0*r112 - r121*t1;
+  const Vec r125 = r113*t0 - r122*t1;
   const Vec r126 = r87 + r117;
   const Vec r127 = r88 + r118;
   const Vec r128 = r119 + r89;
-  const Vec r129 =
-      r7 * Scalar(185.70331603745453) + r5 * Scalar(81.49519703882626) - r59 * s4 + r84 * c4;
-  const Vec r130 = c4 * r85 - r60 * s4;
-  const Vec r131 = r86 * c4;
-  const Scalar t81 = t5 * Scalar(6.4935064935064934);
-  const Scalar t82 = -Scalar(2) * qd[0];
-  const Scalar t83 = t0 * Scalar(12.987012987012987);
-  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
-  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
-  const Vec r132 = r129 * t85 - r7 * Scalar(529.1895911612095);
-  const Vec r133 = r130 * t85;
-  const Vec r134 = r131 * t85;
-  const Vec r135 = r132 + (r93 * c4 - r5 * Scalar(799.301269327399)) + r96 * s4;
-  const Vec r136 = r133 + r94 * c4 + r97 * s4;
-  const Vec r137 = r134 + (r98 * s4 + c4 * r95);
+  const Vec r129 = r7*Scalar(185.70331603745453) + r5*Scalar(81.49519703882626) - r59*s4 + r84*c4;
+  const Vec r130 = c4*r85 - r60*s4;
+  const Vec r131 = r86*c4;
+  const Scalar t81 = t5*Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2)*qd[0];
+  const Scalar t83 = t0*Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934)*x.q[2];
+  const Vec r132 = r129*t85 - r7*Scalar(529.1895911612095);
+  const Vec r133 = r130*t85;
+  const Vec r134 = r131*t85;
+  const Vec r135 = r132 + (r93*c4 - r5*Scalar(799.301269327399)) + r96*s4;
+  const Vec r136 = r133 + r94*c4 + r97*s4;
+  const Vec r137 = r134 + (r98*s4 + c4*r95);
   const Vec r138 = r135 + r108;
   const Vec r139 = r136 + r109;
   const Vec r140 = r137 + r110;
-  const Vec r141 = r135 + (r132 - r5 * Scalar(802.283317398014));
+  const Vec r141 = r135 + (r132 - r5*Scalar(802.283317398014));
   const Vec r142 = r136 + r133;
   const Vec r143 = r137 + r134;
-  const Vec r144 = r141 * qd[1] + (r99 + (r16 * t0 - r120 * t8));
-  const Vec r145 = r100 + (r142 * qd[1] - r121 * t8);
-  const Vec r146 = r101 + (r143 * qd[1] - r122 * t8);
-  const Vec r147 =
-      r102 * c4 +
-      (r123 * x.q[2] + (r90 * qd[1] + (r129 * t84 + (r111 * t8 + (r16 * t1 + r10 * t71))))) +
-      r105 * s4;
-  const Vec r148 = r103 * c4 +
-                   (r124 * x.q[2] + (r130 * t84 + (t71 * r11 + t8 * r112) + r91 * qd[1])) +
-                   r106 * s4;
-  const Vec r149 =
-      r107 * s4 + (r104 * c4 + (r125 * x.q[2] + (r113 * t8 + r92 * qd[1] + r131 * t84)));
-  const Vec r150 = r144 * qd[0] + (t66 * r2 + (r126 * qdd[0] - r108 * Scalar(63.701298701298704)));
-  const Vec r151 = r145 * qd[0] + (r127 * qdd[0] - r109 * Scalar(63.701298701298704));
-  const Vec r152 = r146 * qd[0] + (r128 * qdd[0] - r110 * Scalar(63.701298701298704));
-  const Vec r153 = r102 * t0 +
-                   (r93 * t4 + (r59 * t10 + r84 * t6) + t48 * r14 + (r96 * qdd[1] + t45 * r8)) +
-                   r105 * qd[1] + (t51 * r6 + t52 * r5);
-  const Vec r154 = r103 * t0 + (r97 * qdd[1] + r94 * t4 + t10 * r60 + t6 * r85) + r106 * qd[1];
-  const Vec r155 = r107 * qd[1] + (r104 * t0 + (t6 * r86 + (t4 * r95 + r98 * qdd[1])));
-  const Vec r156 = r71 * t20 + t29 * r34 + (r73 * t17 + (t21 * r37 + t31 * r12)) + t37 * r27 +
-                   t39 * r19 + r78 * t16 + r81 * t14;
-  const Vec r157 = t39 * r20 + (r79 * t16 + (r82 * t14 + (t17 * r74 + t20 * r51 + t31 * r13)));
-  const Vec r158 = r80 * t16 + t20 * r72 + t21 * r38 + r83 * t14;
-  const Vec r159 = r123 * t0 + (r120 * qdd[1] + (r129 * t81 + r111 * t11)) + t69 * r1 - t63 * r5;
-  const Vec r160 = r121 * qdd[1] + r112 * t11 + t81 * r130 + r124 * t0;
-  const Vec r161 = r125 * t0 + (r122 * qdd[1] + r113 * t11) + t81 * r131;
-  const Vec r162 = r144 * c2 + r129 * t82 + r147 * s2;
-  const Vec r163 = r145 * c2 + r130 * t82 + r148 * s2;
-  const Vec r164 = r146 * c2 + r131 * t82 + r149 * s2;
-  const Vec r165 = r105 * c4 + r141 * t1 + (r90 * t0 + (r114 * t78 + r117 * t79) - r102 * s4);
-  const Vec r166 = r106 * c4 + (r142 * t1 + (r118 * t79 + r115 * t78 + r91 * t0) - r103 * s4);
-  const Vec r167 = r107 * c4 + (r143 * t1 + (r116 * t78 + (r119 * t79 + r92 * t0)) - r104 * s4);
-  const Vec r168 = r117 * t80 + r129 * t83;
-  const Vec r169 = r118 * t80 + r130 * t83;
-  const Vec r170 = r119 * t80 + r131 * t83;
-  const Vec r171 = r99 + (r96 * t15 - r93 * t14);
-  const Vec r172 = r100 + (r97 * t15 - r94 * t14);
-  const Vec r173 = r101 + (t15 * r98 - t14 * r95);
-  const Vec r174 = r75 + (r73 * t23 - r71 * t22);
-  const Vec r175 = r76 + (t23 * r74 - t22 * r51);
-  const Vec r176 = r77 - t22 * r72;
-  const Vec r177 = r147 * qd[0] + (r138 * qdd[0] + r117 * Scalar(63.701298701298704)) - t67 * r2;
-  const Vec r178 = r148 * qd[0] + (r139 * qdd[0] + r118 * Scalar(63.701298701298704));
-  const Vec r179 = r149 * qd[0] + (r140 * qdd[0] + r119 * Scalar(63.701298701298704));
-  const Vec r180 =
-      r105 * t0 +
-      (r84 * t10 - r59 * t6 - r93 * qdd[1] + t48 * r8 + (r96 * t4 - t45 * r14) - r102 * qd[1]) +
-      (t51 * r5 - t52 * r6);
-  const Vec r181 = r106 * t0 + (r97 * t4 - r94 * qdd[1] + t10 * r85 - t6 * r60 - r103 * qd[1]);
-  const Vec r182 = r107 * t0 + (t10 * r86 + (t4 * r98 - r95 * qdd[1]) - r104 * qd[1]);
-  const Vec r183 = r34 * t31 - r37 * t13 - t29 * r12 - r71 * t17 + r73 * t20 - t37 * r19 +
-                   t39 * r27 - r78 * t14 + r81 * t16;
-  const Vec r184 = r82 * t16 + (t20 * r74 - t17 * r51) - (r79 * t14 + t29 * r13) - t37 * r20;
-  const Vec r185 = r83 * t16 - (r80 * t14 + (t13 * r38 + t17 * r72));
-  const Vec r186 = r177 * c2 - r150 * s2;
-  const Vec r187 = r178 * c2 - r151 * s2;
-  const Vec r188 = r179 * c2 - r152 * s2;
-  const Vec r189 = r180 * c4 - r153 * s4;
-  const Vec r190 = r181 * c4 - r154 * s4;
-  const Vec r191 = r182 * c4 - r155 * s4;
-  const Vec r192 = r183 * c5 - r156 * s5;
-  const Vec r193 = r184 * c5 - r157 * s5;
-  const Vec r194 = r185 * c5 - r158 * s5;
+  const Vec r144 = r141*qd[1] + (r99 + (r16*t0 - r120*t8));
+  const Vec r145 = r100 + (r142*qd[1] - r121*t8);
+  const Vec r146 = r101 + (r143*qd[1] - r122*t8);
+  const Vec r147 = r102*c4
+      + (r123*x.q[2] + (r90*qd[1] + (r129*t84 + (r111*t8 + (r16*t1 + r10*t71))))) + r105*s4;
+  const Vec r148 = r103*c4 + (r124*x.q[2] + (r130*t84 + (t71*r11 + t8*r112) + r91*qd[1])) + r106*s4;
+  const Vec r149 = r107*s4 + (r104*c4 + (r125*x.q[2] + (r113*t8 + r92*qd[1] + r131*t84)));
+  const Vec r150 = r144*qd[0] + (t66*r2 + (r126*qdd[0] - r108*Scalar(63.701298701298704)));
+  const Vec r151 = r145*qd[0] + (r127*qdd[0] - r109*Scalar(63.701298701298704));
+  const Vec r152 = r146*qd[0] + (r128*qdd[0] - r110*Scalar(63.701298701298704));
+  const Vec r153 = r102*t0 + (r93*t4 + (r59*t10 + r84*t6) + t48*r14 + (r96*qdd[1] + t45*r8))
+      + r105*qd[1] + (t51*r6 + t52*r5);
+  const Vec r154 = r103*t0 + (r97*qdd[1] + r94*t4 + t10*r60 + t6*r85) + r106*qd[1];
+  const Vec r155 = r107*qd[1] + (r104*t0 + (t6*r86 + (t4*r95 + r98*qdd[1])));
+  const Vec r156 = r71*t20 + t29*r34 + (r73*t17 + (t21*r37 + t31*r12)) + t37*r27 + t39*r19 + r78*t16
+      + r81*t14;
+  const Vec r157 = t39*r20 + (r79*t16 + (r82*t14 + (t17*r74 + t20*r51 + t31*r13)));
+  const Vec r158 = r80*t16 + t20*r72 + t21*r38 + r83*t14;
+  const Vec r159 = r123*t0 + (r120*qdd[1] + (r129*t81 + r111*t11)) + t69*r1 - t63*r5;
+  const Vec r160 = r121*qdd[1] + r112*t11 + t81*r130 + r124*t0;
+  const Vec r161 = r125*t0 + (r122*qdd[1] + r113*t11) + t81*r131;
+  const Vec r162 = r144*c2 + r129*t82 + r147*s2;
+  const Vec r163 = r145*c2 + r130*t82 + r148*s2;
+  const Vec r164 = r146*c2 + r131*t82 + r149*s2;
+  const Vec r165 = r105*c4 + r141*t1 + (r90*t0 + (r114*t78 + r117*t79) - r102*s4);
+  const Vec r166 = r106*c4 + (r142*t1 + (r118*t79 + r115*t78 + r91*t0) - r103*s4);
+  const Vec r167 = r107*c4 + (r143*t1 + (r116*t78 + (r119*t79 + r92*t0)) - r104*s4);
+  const Vec r168 = r117*t80 + r129*t83;
+  const Vec r169 = r118*t80 + r130*t83;
+  const Vec r170 = r119*t80 + r131*t83;
+  const Vec r171 = r99 + (r96*t15 - r93*t14);
+  const Vec r172 = r100 + (r97*t15 - r94*t14);
+  const Vec r173 = r101 + (t15*r98 - t14*r95);
+  const Vec r174 = r75 + (r73*t23 - r71*t22);
+  const Vec r175 = r76 + (t23*r74 - t22*r51);
+  const Vec r176 = r77 - t22*r72;
+  const Vec r177 = r147*qd[0] + (r138*qdd[0] + r117*Scalar(63.701298701298704)) - t67*r2;
+  const Vec r178 = r148*qd[0] + (r139*qdd[0] + r118*Scalar(63.701298701298704));
+  const Vec r179 = r149*qd[0] + (r140*qdd[0] + r119*Scalar(63.701298701298704));
+  const Vec r180 = r105*t0
+      + (r84*t10 - r59*t6 - r93*qdd[1] + t48*r8 + (r96*t4 - t45*r14) - r102*qd[1])
+      + (t51*r5 - t52*r6);
+  const Vec r181 = r106*t0 + (r97*t4 - r94*qdd[1] + t10*r85 - t6*r60 - r103*qd[1]);
+  const Vec r182 = r107*t0 + (t10*r86 + (t4*r98 - r95*qdd[1]) - r104*qd[1]);
+  const Vec r183 = r34*t31 - r37*t13 - t29*r12 - r71*t17 + r73*t20 - t37*r19 + t39*r27 - r78*t14
+      + r81*t16;
+  const Vec r184 = r82*t16 + (t20*r74 - t17*r51) - (r79*t14 + t29*r13) - t37*r20;
+  const Vec r185 = r83*t16 - (r80*t14 + (t13*r38 + t17*r72));
+  const Vec r186 = r177*c2 - r150*s2;
+  const Vec r187 = r178*c2 - r151*s2;
+  const Vec r188 = r179*c2 - r152*s2;
+  const Vec r189 = r180*c4 - r153*s4;
+  const Vec r190 = r181*c4 - r154*s4;
+  const Vec r191 = r182*c4 - r155*s4;
+  const Vec r192 = r183*c5 - r156*s5;
+  const Vec r193 = r184*c5 - r157*s5;
+  const Vec r194 = r185*c5 - r158*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r186[0];
   dtau_dq[2] = r159[0];
@@ -3943,7 +3923,7 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r173[1];
   dtau_dqd[34] = r176[1];
   dtau_dqd[35] = r58[1];
-#endif
+  #endif
 }
 
 // d tau/dq and d tau/dqd of inverse_dynamics, row-major: dtau_dq[i*dof + j] = d tau_i / d q_j (d
@@ -3988,203 +3968,198 @@ void inverse_dynamics_derivatives(
   Vec r5{};
   r5[5] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
-  const Scalar t2 = t1 * qd[1];
-  const Scalar t3 = s2 * qdd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = s2*qdd[0];
   const Scalar t4 = t2 + t3;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
-                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
-  const Scalar t7 = c2 * qdd[0];
-  const Scalar t8 = t0 * x.q[2];
-  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
-  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
-                     t7 - t9 * Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1] * qd[1]);
-  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
-  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t8 = t0*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0 * s4 + c4 * qd[1];
-  const Scalar t15 = t0 * c4 - s4 * qd[1];
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t15 = t0*c4 - s4*qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
-  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
-  const Scalar t19 = t0 * qd[1];
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t19 = t0*qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Scalar t21 = t10 * s4 + t6 * c4;
+  const Scalar t21 = t10*s4 + t6*c4;
   // Link 5, outward
-  const Scalar t22 = t14 * c5 + t16 * s5;
-  const Scalar t23 = t16 * c5 - t14 * s5;
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
   const Scalar t24 = qd[4] - t15;
-  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
-  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
   const Scalar t27 = qdd[4] - t18;
-  const Scalar t28 = t22 * t23;
+  const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
-  const Scalar t30 = (t24 * t24);
-  const Scalar t31 = (t22 * t22) + t30;
-  const Scalar t32 = t10 * c4 - t6 * s4;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = t10*c4 - t6*s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Scalar t34 = t33 * Scalar(2.8044197655505076);
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23 * t24;
-  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
-                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
-  const Scalar t38 = t22 * t24;
-  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
-  const Scalar t40 = t34 * t22 - (t26 + t38);
-  const Scalar t41 = t21 * c5 - t13 * s5;
-  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
-                     t41 * Scalar(0.3160797702977073);
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29 * c5 + t31 * s5;
-  const Scalar t44 = t20 - t14 * t15;
-  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
-  const Scalar t46 = (t16 * t16);
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16*t16);
   const Scalar t47 = t25 + t36;
-  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
-  const Scalar t49 = t37 * c5 + t39 * s5;
-  const Scalar t50 = t17 + t15 * t16;
-  const Scalar t51 =
-      t49 * Scalar(0.019937600644122384) +
-      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
-  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
-  const Scalar t53 = t18 + t14 * t16;
-  const Scalar t54 = t39 * c5 - t37 * s5;
-  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
-                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14*t16;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0 * t1;
+  const Scalar t56 = t0*t1;
   const Scalar t57 = qdd[1] - t56;
-  const Scalar t58 =
-      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
-  const Scalar t59 = t31 * c5 - t29 * s5;
-  const Scalar t60 = (t0 * t0) + t11;
-  const Scalar t61 = t59 * Scalar(9.499338099020386) +
-                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
-  const Scalar t62 = t45 * c4 + t48 * s4;
-  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
-                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51 * s4 +
-                     (t6 * Scalar(81.49519703882626) -
-                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
-                     t52 * c4 - t63 * x.q[2];
-  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Scalar t69 = t58 * Scalar(0.022662);
-  const Scalar t70 = Scalar(0.022662) * x.q[2];
-  const Vec r8 = -Scalar(0.003489948) * r0;
-  const Vec r9 = -s2 * r8;
-  const Vec r10 = c2 * r8;
-  const Vec r11 = -r9 * Scalar(1.5373982649598217);
-  const Vec r12 = -Scalar(0.00536544) * r1;
-  const Vec r13 = -r11 * x.q[2];
-  const Vec r14 = r13 * Scalar(4.2236983360171765);
-  const Vec r15 = r9 - Scalar(0.022662) * r2;
-  const Vec r16 = -r15 * Scalar(125.2905745300503);
-  const Scalar t71 = t0 * Scalar(2);
-  const Vec r17 = r15 * Scalar(9.499338099020386);
-  const Vec r18 = r10 + t70 * r1;
-  const Vec r19 = -r18 * Scalar(125.2905745300503);
-  const Vec r20 = -(r19 + Scalar(4.2886030025) * r1);
-  const Vec r21 = Scalar(0.003489948) * r3 - r10;
-  const Vec r22 = r21 * Scalar(0.030652032637735575);
-  const Vec r23 = r21 * Scalar(1.5373982649598217);
-  const Vec r24 = r11 * c4 - s4 * r12;
-  const Vec r25 = r11 * s4 + c4 * r12;
-  const Scalar t72 = -t15 * Scalar(2);
-  const Vec r26 = -(r25 * Scalar(1.2240417934037098) + r15);
-  const Vec r27 = r25 * Scalar(0.019937600644122384);
-  const Vec r28 = r14 * s4 + r18 * c4;
-  const Scalar t73 = t14 * Scalar(2);
-  const Vec r29 = r28 * Scalar(9.499338099020386);
+  const Scalar t69 = t58*Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662)*x.q[2];
+  const Vec r8 = -Scalar(0.003489948)*r0;
+  const Vec r9 = -s2*r8;
+  const Vec r10 = c2*r8;
+  const Vec r11 = -r9*Scalar(1.5373982649598217);
+  const Vec r12 = -Scalar(0.00536544)*r1;
+  const Vec r13 = -r11*x.q[2];
+  const Vec r14 = r13*Scalar(4.2236983360171765);
+  const Vec r15 = r9 - Scalar(0.022662)*r2;
+  const Vec r16 = -r15*Scalar(125.2905745300503);
+  const Scalar t71 = t0*Scalar(2);
+  const Vec r17 = r15*Scalar(9.499338099020386);
+  const Vec r18 = r10 + t70*r1;
+  const Vec r19 = -r18*Scalar(125.2905745300503);
+  const Vec r20 = -(r19 + Scalar(4.2886030025)*r1);
+  const Vec r21 = Scalar(0.003489948)*r3 - r10;
+  const Vec r22 = r21*Scalar(0.030652032637735575);
+  const Vec r23 = r21*Scalar(1.5373982649598217);
+  const Vec r24 = r11*c4 - s4*r12;
+  const Vec r25 = r11*s4 + c4*r12;
+  const Scalar t72 = -t15*Scalar(2);
+  const Vec r26 = -(r25*Scalar(1.2240417934037098) + r15);
+  const Vec r27 = r25*Scalar(0.019937600644122384);
+  const Vec r28 = r14*s4 + r18*c4;
+  const Scalar t73 = t14*Scalar(2);
+  const Vec r29 = r28*Scalar(9.499338099020386);
   const Vec r30 = r28 + r25;
-  const Scalar t74 = t16 * Scalar(2);
-  const Vec r31 = r14 * c4 - r18 * s4;
-  const Vec r32 = r21 * Scalar(1.8818397294171718) - r24 - r31;
-  const Vec r33 = r31 * Scalar(9.499338099020386);
-  const Vec r34 = -(r24 * Scalar(19.54835681696189) + Scalar(0.1048855356) * r4);
-  const Vec r35 = r34 * Scalar(0.3160797702977073);
-  const Vec r36 = -r34 * Scalar(0.0010199118437833482);
-  const Vec r37 = r27 * s5 + r22 * c5;
-  const Vec r38 = -(r37 * Scalar(3.7392263540673434) + r36);
-  const Vec r39 = r27 * c5 - r22 * s5;
-  const Scalar t75 = t23 * Scalar(2);
-  const Vec r40 = r29 - r39 * Scalar(984.2161235440387);
-  const Vec r41 = r37 * Scalar(2.8044197655505076) + Scalar(0.0003) * r5;
-  const Vec r42 = r36 * t22 + r39 * t24;
-  const Vec r43 = r42 * Scalar(2.8044197655505076);
-  const Vec r44 = r39 * Scalar(309.90891244601494);
-  const Vec r45 = r33 * s5 + r17 * c5;
-  const Scalar t76 = t22 * Scalar(2);
+  const Scalar t74 = t16*Scalar(2);
+  const Vec r31 = r14*c4 - r18*s4;
+  const Vec r32 = r21*Scalar(1.8818397294171718) - r24 - r31;
+  const Vec r33 = r31*Scalar(9.499338099020386);
+  const Vec r34 = -(r24*Scalar(19.54835681696189) + Scalar(0.1048855356)*r4);
+  const Vec r35 = r34*Scalar(0.3160797702977073);
+  const Vec r36 = -r34*Scalar(0.0010199118437833482);
+  const Vec r37 = r27*s5 + r22*c5;
+  const Vec r38 = -(r37*Scalar(3.7392263540673434) + r36);
+  const Vec r39 = r27*c5 - r22*s5;
+  const Scalar t75 = t23*Scalar(2);
+  const Vec r40 = r29 - r39*Scalar(984.2161235440387);
+  const Vec r41 = r37*Scalar(2.8044197655505076) + Scalar(0.0003)*r5;
+  const Vec r42 = r36*t22 + r39*t24;
+  const Vec r43 = r42*Scalar(2.8044197655505076);
+  const Vec r44 = r39*Scalar(309.90891244601494);
+  const Vec r45 = r33*s5 + r17*c5;
+  const Scalar t76 = t22*Scalar(2);
   const Vec r46 = r45 - r39;
-  const Scalar t77 = t24 * Scalar(2);
-  const Vec r47 = r33 * c5 + (r37 - r17 * s5);
+  const Scalar t77 = t24*Scalar(2);
+  const Vec r47 = r33*c5 + (r37 - r17*s5);
   const Vec r48 = r47 + r34;
-  const Vec r49 = -(r47 + r34 * Scalar(1.0038136812451002));
+  const Vec r49 = -(r47 + r34*Scalar(1.0038136812451002));
   const Vec r50 = r41 - r36;
-  const Vec r51 = r29 - r39 * Scalar(980.4768971899714);
-  const Vec r52 = r38 * t22 + r39 * t34 + r40 * t23 + r46 * t77;
-  const Vec r53 = r40 * t24 + r39 * t75 + (r43 + r51 * qd[4]) + r48 * t22;
-  const Vec r54 = r38 * t24 + r36 * t34 + r45 * t76 + (r48 * t23 - r50 * qd[4]);
-  const Vec r55 = r35 * c5 - r21;
-  const Vec r56 = r50 * c5 + (r51 * s5 + r32);
-  const Vec r57 = r10 * Scalar(4.584595529790128) - r56;
+  const Vec r51 = r29 - r39*Scalar(980.4768971899714);
+  const Vec r52 = r38*t22 + r39*t34 + r40*t23 + r46*t77;
+  const Vec r53 = r40*t24 + r39*t75 + (r43 + r51*qd[4]) + r48*t22;
+  const Vec r54 = r38*t24 + r36*t34 + r45*t76 + (r48*t23 - r50*qd[4]);
+  const Vec r55 = r35*c5 - r21;
+  const Vec r56 = r50*c5 + (r51*s5 + r32);
+  const Vec r57 = r10*Scalar(4.584595529790128) - r56;
   const Vec r58 = r23 - r49;
-  const Vec r59 = r51 * c5 + r26 - r50 * s5;
-  const Vec r60 = r53 * c5 + (r26 * t15 + r23 * t14 + r30 * t74) + r54 * s5;
-  const Vec r61 = r26 * t16 + r25 * t72 - r32 * t14 - r52 + r59 * qd[3];
-  const Vec r62 = r28 * t73 + r23 * t16 - r32 * t15 - r58 * qd[3] - r53 * s5 + r54 * c5;
-  const Vec r63 = r25 * Scalar(0.6504495437466452) + r15 * Scalar(43.96699320448327) - r35 * s5;
-  const Vec r64 = r63 * Scalar(6.4935064935064934);
-  const Vec r65 = r64 * x.q[2] + r16;
-  const Scalar t78 = Scalar(2) * qd[1];
-  const Vec r66 =
-      r44 * c4 - (r18 * Scalar(43.96699320448327) + r12 * Scalar(81.49519703882626)) + r55 * s4;
-  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
-  const Vec r67 = -r66 * Scalar(6.4935064935064934);
-  const Vec r68 = r64 * t0 - r67 * t1;
+  const Vec r59 = r51*c5 + r26 - r50*s5;
+  const Vec r60 = r53*c5 + (r26*t15 + r23*t14 + r30*t74) + r54*s5;
+  const Vec r61 = r26*t16 + r25*t72 - r32*t14 - r52 + r59*qd[3];
+  const Vec r62 = r28*t73 + r23*t16 - r32*t15 - r58*qd[3] - r53*s5 + r54*c5;
+  const Vec r63 = r25*Scalar(0.6504495437466452) + r15*Scalar(43.96699320448327) - r35*s5;
+  const Vec r64 = r63*Scalar(6.4935064935064934);
+  const Vec r65 = r64*x.q[2] + r16;
+  const Scalar t78 = Scalar(2)*qd[1];
+  const Vec r66 = r44*c4 - (r18*Scalar(43.96699320448327) + r12*Scalar(81.49519703882626)) + r55*s4;
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r67 = -r66*Scalar(6.4935064935064934);
+  const Vec r68 = r64*t0 - r67*t1;
   const Vec r69 = r56 + r66;
-  const Vec r70 =
-      r13 * Scalar(185.70331603745453) + r11 * Scalar(81.49519703882626) - r44 * s4 + r55 * c4;
-  const Scalar t81 = t5 * Scalar(6.4935064935064934);
-  const Scalar t82 = -Scalar(2) * qd[0];
-  const Scalar t83 = t0 * Scalar(12.987012987012987);
-  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
-  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
-  const Vec r71 = r70 * t85 - r13 * Scalar(529.1895911612095);
-  const Vec r72 = r58 * c4 - r11 * Scalar(799.301269327399) + r59 * s4 + r71;
+  const Vec r70 = r13*Scalar(185.70331603745453) + r11*Scalar(81.49519703882626) - r44*s4 + r55*c4;
+  const Scalar t81 = t5*Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2)*qd[0];
+  const Scalar t83 = t0*Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934)*x.q[2];
+  const Vec r71 = r70*t85 - r13*Scalar(529.1895911612095);
+  const Vec r72 = r58*c4 - r11*Scalar(799.301269327399) + r59*s4 + r71;
   const Vec r73 = r72 + r63;
-  const Vec r74 = r72 + (r71 - r11 * Scalar(802.283317398014));
-  const Vec r75 = r60 + (r20 * t0 - r67 * t8) + r74 * qd[1];
-  const Vec r76 = r57 * qd[1] + (r64 * t8 + (r20 * t1 + r16 * t71) + r70 * t84) + r68 * x.q[2] +
-                  r61 * c4 + r62 * s4;
-  const Vec r77 = r75 * qd[0] + (t66 * r8 + (r69 * qdd[0] - r63 * Scalar(63.701298701298704)));
-  const Vec r78 = r61 * t0 +
-                  (r58 * t4 + (r55 * t6 + r44 * t10) + t48 * r18 + (r59 * qdd[1] + t45 * r14)) +
-                  r62 * qd[1] + (t51 * r12 + t52 * r11);
-  const Vec r79 = r50 * t20 + (t21 * r35 + t31 * r17) + (r51 * t17 + t29 * r33) +
-                  (t37 * r27 + t39 * r22) + r53 * t16 + r54 * t14;
-  const Vec r80 = r68 * t0 + (r67 * qdd[1] + (r70 * t81 + r64 * t11)) + t69 * r1 - t63 * r11;
-  const Vec r81 = r75 * c2 + r70 * t82 + r76 * s2;
-  const Vec r82 = r57 * t0 + (r65 * t78 + r66 * t79) - r61 * s4 + r62 * c4 + r74 * t1;
-  const Vec r83 = r66 * t80 + r70 * t83;
-  const Vec r84 = r60 + (r59 * t15 - r58 * t14);
-  const Vec r85 = r52 + (r51 * t23 - r50 * t22);
-  const Vec r86 = r76 * qd[0] + (r73 * qdd[0] + r66 * Scalar(63.701298701298704)) - t67 * r8;
-  const Vec r87 = r55 * t10 - r44 * t6 - r58 * qdd[1] + t48 * r14 + (r59 * t4 - t45 * r18) -
-                  r61 * qd[1] + r62 * t0 + (t51 * r11 - t52 * r12);
-  const Vec r88 = r33 * t31 - r35 * t13 - t29 * r17 + r51 * t20 - r50 * t17 - t37 * r22 +
-                  t39 * r27 - r53 * t14 + r54 * t16;
-  const Vec r89 = r86 * c2 - r77 * s2;
-  const Vec r90 = r87 * c4 - r78 * s4;
-  const Vec r91 = r88 * c5 - r79 * s5;
+  const Vec r74 = r72 + (r71 - r11*Scalar(802.283317398014));
+  const Vec r75 = r60 + (r20*t0 - r67*t8) + r74*qd[1];
+  const Vec r76 = r57*qd[1] + (r64*t8 + (r20*t1 + r16*t71) + r70*t84) + r68*x.q[2] + r61*c4
+      + r62*s4;
+  const Vec r77 = r75*qd[0] + (t66*r8 + (r69*qdd[0] - r63*Scalar(63.701298701298704)));
+  const Vec r78 = r61*t0 + (r58*t4 + (r55*t6 + r44*t10) + t48*r18 + (r59*qdd[1] + t45*r14))
+      + r62*qd[1] + (t51*r12 + t52*r11);
+  const Vec r79 = r50*t20 + (t21*r35 + t31*r17) + (r51*t17 + t29*r33) + (t37*r27 + t39*r22)
+      + r53*t16 + r54*t14;
+  const Vec r80 = r68*t0 + (r67*qdd[1] + (r70*t81 + r64*t11)) + t69*r1 - t63*r11;
+  const Vec r81 = r75*c2 + r70*t82 + r76*s2;
+  const Vec r82 = r57*t0 + (r65*t78 + r66*t79) - r61*s4 + r62*c4 + r74*t1;
+  const Vec r83 = r66*t80 + r70*t83;
+  const Vec r84 = r60 + (r59*t15 - r58*t14);
+  const Vec r85 = r52 + (r51*t23 - r50*t22);
+  const Vec r86 = r76*qd[0] + (r73*qdd[0] + r66*Scalar(63.701298701298704)) - t67*r8;
+  const Vec r87 = r55*t10 - r44*t6 - r58*qdd[1] + t48*r14 + (r59*t4 - t45*r18) - r61*qd[1] + r62*t0
+      + (t51*r11 - t52*r12);
+  const Vec r88 = r33*t31 - r35*t13 - t29*r17 + r51*t20 - r50*t17 - t37*r22 + t39*r27 - r53*t14
+      + r54*t16;
+  const Vec r89 = r86*c2 - r77*s2;
+  const Vec r90 = r87*c4 - r78*s4;
+  const Vec r91 = r88*c5 - r79*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r89[0];
   dtau_dq[2] = r80[0];
@@ -4257,7 +4232,7 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r84[5];
   dtau_dqd[34] = r85[5];
   dtau_dqd[35] = r43[5];
-#elif defined(__AVX__)
+  #elif defined(__AVX__)
   using Vec = typename detail::Lanes<Scalar, 4>::type;
   Vec r0{};
   r0[0] = Scalar(1);
@@ -4268,252 +4243,247 @@ void inverse_dynamics_derivatives(
   Vec r3{};
   r3[3] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
-  const Scalar t2 = t1 * qd[1];
-  const Scalar t3 = s2 * qdd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = s2*qdd[0];
   const Scalar t4 = t2 + t3;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
-                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
-  const Scalar t7 = c2 * qdd[0];
-  const Scalar t8 = t0 * x.q[2];
-  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
-  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
-                     t7 - t9 * Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1] * qd[1]);
-  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
-  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t8 = t0*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0 * s4 + c4 * qd[1];
-  const Scalar t15 = t0 * c4 - s4 * qd[1];
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t15 = t0*c4 - s4*qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
-  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
-  const Scalar t19 = t0 * qd[1];
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t19 = t0*qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Scalar t21 = t10 * s4 + t6 * c4;
+  const Scalar t21 = t10*s4 + t6*c4;
   // Link 5, outward
-  const Scalar t22 = t14 * c5 + t16 * s5;
-  const Scalar t23 = t16 * c5 - t14 * s5;
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
   const Scalar t24 = qd[4] - t15;
-  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
-  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
   const Scalar t27 = qdd[4] - t18;
-  const Scalar t28 = t22 * t23;
+  const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
-  const Scalar t30 = (t24 * t24);
-  const Scalar t31 = (t22 * t22) + t30;
-  const Scalar t32 = t10 * c4 - t6 * s4;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = t10*c4 - t6*s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Scalar t34 = t33 * Scalar(2.8044197655505076);
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23 * t24;
-  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
-                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
-  const Scalar t38 = t22 * t24;
-  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
-  const Scalar t40 = t34 * t22 - (t26 + t38);
-  const Scalar t41 = t21 * c5 - t13 * s5;
-  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
-                     t41 * Scalar(0.3160797702977073);
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29 * c5 + t31 * s5;
-  const Scalar t44 = t20 - t14 * t15;
-  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
-  const Scalar t46 = (t16 * t16);
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16*t16);
   const Scalar t47 = t25 + t36;
-  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
-  const Scalar t49 = t37 * c5 + t39 * s5;
-  const Scalar t50 = t17 + t15 * t16;
-  const Scalar t51 =
-      t49 * Scalar(0.019937600644122384) +
-      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
-  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
-  const Scalar t53 = t18 + t14 * t16;
-  const Scalar t54 = t39 * c5 - t37 * s5;
-  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
-                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14*t16;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0 * t1;
+  const Scalar t56 = t0*t1;
   const Scalar t57 = qdd[1] - t56;
-  const Scalar t58 =
-      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
-  const Scalar t59 = t31 * c5 - t29 * s5;
-  const Scalar t60 = (t0 * t0) + t11;
-  const Scalar t61 = t59 * Scalar(9.499338099020386) +
-                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
-  const Scalar t62 = t45 * c4 + t48 * s4;
-  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
-                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51 * s4 +
-                     (t6 * Scalar(81.49519703882626) -
-                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
-                     t52 * c4 - t63 * x.q[2];
-  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Scalar t69 = t58 * Scalar(0.022662);
-  const Scalar t70 = Scalar(0.022662) * x.q[2];
-  const Vec r4 = -Scalar(0.003489948) * r0;
-  const Vec r5 = -s2 * r4;
-  const Vec r6 = c2 * r4;
-  const Vec r7 = -r5 * Scalar(1.5373982649598217);
-  const Vec r8 = -Scalar(0.00536544) * r1;
-  const Vec r9 = -r7 * x.q[2];
-  const Vec r10 = r9 * Scalar(4.2236983360171765);
-  const Vec r11 = r5 - Scalar(0.022662) * r2;
-  const Vec r12 = -r11 * Scalar(125.2905745300503);
-  const Scalar t71 = t0 * Scalar(2);
-  const Vec r13 = r11 * Scalar(9.499338099020386);
-  const Vec r14 = r6 + t70 * r1;
-  const Vec r15 = -r14 * Scalar(125.2905745300503);
-  const Vec r16 = -(r15 + Scalar(4.2886030025) * r1);
-  const Vec r17 = Scalar(0.003489948) * r3 - r6;
-  const Vec r18 = r17 * Scalar(0.030652032637735575);
-  const Vec r19 = r17 * Scalar(1.5373982649598217);
-  const Vec r20 = r7 * c4 - s4 * r8;
-  const Vec r21 = r7 * s4 + c4 * r8;
-  const Scalar t72 = -t15 * Scalar(2);
-  const Vec r22 = -(r21 * Scalar(1.2240417934037098) + r11);
-  const Vec r23 = r21 * Scalar(0.019937600644122384);
-  const Vec r24 = r10 * s4 + r14 * c4;
-  const Scalar t73 = t14 * Scalar(2);
-  const Vec r25 = r24 * Scalar(9.499338099020386);
+  const Scalar t69 = t58*Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662)*x.q[2];
+  const Vec r4 = -Scalar(0.003489948)*r0;
+  const Vec r5 = -s2*r4;
+  const Vec r6 = c2*r4;
+  const Vec r7 = -r5*Scalar(1.5373982649598217);
+  const Vec r8 = -Scalar(0.00536544)*r1;
+  const Vec r9 = -r7*x.q[2];
+  const Vec r10 = r9*Scalar(4.2236983360171765);
+  const Vec r11 = r5 - Scalar(0.022662)*r2;
+  const Vec r12 = -r11*Scalar(125.2905745300503);
+  const Scalar t71 = t0*Scalar(2);
+  const Vec r13 = r11*Scalar(9.499338099020386);
+  const Vec r14 = r6 + t70*r1;
+  const Vec r15 = -r14*Scalar(125.2905745300503);
+  const Vec r16 = -(r15 + Scalar(4.2886030025)*r1);
+  const Vec r17 = Scalar(0.003489948)*r3 - r6;
+  const Vec r18 = r17*Scalar(0.030652032637735575);
+  const Vec r19 = r17*Scalar(1.5373982649598217);
+  const Vec r20 = r7*c4 - s4*r8;
+  const Vec r21 = r7*s4 + c4*r8;
+  const Scalar t72 = -t15*Scalar(2);
+  const Vec r22 = -(r21*Scalar(1.2240417934037098) + r11);
+  const Vec r23 = r21*Scalar(0.019937600644122384);
+  const Vec r24 = r10*s4 + r14*c4;
+  const Scalar t73 = t14*Scalar(2);
+  const Vec r25 = r24*Scalar(9.499338099020386);
   const Vec r26 = r24 + r21;
-  const Scalar t74 = t16 * Scalar(2);
-  const Vec r27 = r10 * c4 - r14 * s4;
-  const Vec r28 = r17 * Scalar(1.8818397294171718) - r20 - r27;
-  const Vec r29 = r27 * Scalar(9.499338099020386);
-  const Vec r30 = -r20 * Scalar(19.54835681696189);
-  const Vec r31 = -Scalar(0.1048855356) * r0;
-  const Vec r32 = r30 * Scalar(0.3160797702977073);
-  const Vec r33 = r31 * Scalar(0.3160797702977073);
-  const Vec r34 = -r30 * Scalar(0.0010199118437833482);
-  const Vec r35 = -r31 * Scalar(0.0010199118437833482);
-  const Vec r36 = r23 * s5 + r18 * c5;
-  const Vec r37 = -(r36 * Scalar(3.7392263540673434) + r34);
+  const Scalar t74 = t16*Scalar(2);
+  const Vec r27 = r10*c4 - r14*s4;
+  const Vec r28 = r17*Scalar(1.8818397294171718) - r20 - r27;
+  const Vec r29 = r27*Scalar(9.499338099020386);
+  const Vec r30 = -r20*Scalar(19.54835681696189);
+  const Vec r31 = -Scalar(0.1048855356)*r0;
+  const Vec r32 = r30*Scalar(0.3160797702977073);
+  const Vec r33 = r31*Scalar(0.3160797702977073);
+  const Vec r34 = -r30*Scalar(0.0010199118437833482);
+  const Vec r35 = -r31*Scalar(0.0010199118437833482);
+  const Vec r36 = r23*s5 + r18*c5;
+  const Vec r37 = -(r36*Scalar(3.7392263540673434) + r34);
   const Vec r38 = -r35;
-  const Vec r39 = r23 * c5 - r18 * s5;
-  const Scalar t75 = t23 * Scalar(2);
-  const Vec r40 = r25 - r39 * Scalar(984.2161235440387);
-  const Vec r41 = r36 * Scalar(2.8044197655505076);
-  const Vec r42 = Scalar(0.0003) * r1;
-  const Vec r43 = r39 * t24 + r34 * t22;
-  const Vec r44 = t22 * r35;
-  const Vec r45 = r43 * Scalar(2.8044197655505076);
-  const Vec r46 = r44 * Scalar(2.8044197655505076);
-  const Vec r47 = r39 * Scalar(309.90891244601494);
-  const Vec r48 = r29 * s5 + r13 * c5;
-  const Scalar t76 = t22 * Scalar(2);
+  const Vec r39 = r23*c5 - r18*s5;
+  const Scalar t75 = t23*Scalar(2);
+  const Vec r40 = r25 - r39*Scalar(984.2161235440387);
+  const Vec r41 = r36*Scalar(2.8044197655505076);
+  const Vec r42 = Scalar(0.0003)*r1;
+  const Vec r43 = r39*t24 + r34*t22;
+  const Vec r44 = t22*r35;
+  const Vec r45 = r43*Scalar(2.8044197655505076);
+  const Vec r46 = r44*Scalar(2.8044197655505076);
+  const Vec r47 = r39*Scalar(309.90891244601494);
+  const Vec r48 = r29*s5 + r13*c5;
+  const Scalar t76 = t22*Scalar(2);
   const Vec r49 = r48 - r39;
-  const Scalar t77 = t24 * Scalar(2);
-  const Vec r50 = r29 * c5 + (r36 - r13 * s5);
+  const Scalar t77 = t24*Scalar(2);
+  const Vec r50 = r29*c5 + (r36 - r13*s5);
   const Vec r51 = r50 + r30;
-  const Vec r52 = -(r50 + r30 * Scalar(1.0038136812451002));
-  const Vec r53 = -r31 * Scalar(1.0038136812451002);
+  const Vec r52 = -(r50 + r30*Scalar(1.0038136812451002));
+  const Vec r53 = -r31*Scalar(1.0038136812451002);
   const Vec r54 = r41 - r34;
   const Vec r55 = r42 - r35;
-  const Vec r56 = r25 - r39 * Scalar(980.4768971899714);
-  const Vec r57 = r37 * t22 + r39 * t34 + r40 * t23 + r49 * t77;
-  const Vec r58 = t22 * r38;
-  const Vec r59 = r40 * t24 + r39 * t75 + (r45 + r56 * qd[4]) + r51 * t22;
-  const Vec r60 = r46 + t22 * r31;
-  const Vec r61 = r37 * t24 + t34 * r34 + (r48 * t76 - r54 * qd[4]) + r51 * t23;
-  const Vec r62 = t34 * r35 + (t23 * r31 + (t24 * r38 - r55 * qd[4]));
-  const Vec r63 = r32 * c5 - r17;
-  const Vec r64 = c5 * r33;
-  const Vec r65 = r54 * c5 + r28 + r56 * s5;
-  const Vec r66 = c5 * r55;
-  const Vec r67 = r6 * Scalar(4.584595529790128) - r65;
+  const Vec r56 = r25 - r39*Scalar(980.4768971899714);
+  const Vec r57 = r37*t22 + r39*t34 + r40*t23 + r49*t77;
+  const Vec r58 = t22*r38;
+  const Vec r59 = r40*t24 + r39*t75 + (r45 + r56*qd[4]) + r51*t22;
+  const Vec r60 = r46 + t22*r31;
+  const Vec r61 = r37*t24 + t34*r34 + (r48*t76 - r54*qd[4]) + r51*t23;
+  const Vec r62 = t34*r35 + (t23*r31 + (t24*r38 - r55*qd[4]));
+  const Vec r63 = r32*c5 - r17;
+  const Vec r64 = c5*r33;
+  const Vec r65 = r54*c5 + r28 + r56*s5;
+  const Vec r66 = c5*r55;
+  const Vec r67 = r6*Scalar(4.584595529790128) - r65;
   const Vec r68 = -r66;
   const Vec r69 = r19 - r52;
   const Vec r70 = -r53;
-  const Vec r71 = r22 - r54 * s5 + r56 * c5;
-  const Vec r72 = -s5 * r55;
-  const Vec r73 = r59 * c5 + (r22 * t15 + r19 * t14 + r26 * t74) + r61 * s5;
-  const Vec r74 = r62 * s5 + r60 * c5;
-  const Vec r75 = r22 * t16 + r21 * t72 - r28 * t14 - r57 + r71 * qd[3];
-  const Vec r76 = r72 * qd[3] - r58;
-  const Vec r77 = r24 * t73 + r19 * t16 - r28 * t15 - r69 * qd[3] - r59 * s5 + r61 * c5;
-  const Vec r78 = r62 * c5 - (r60 * s5 + r70 * qd[3]);
-  const Vec r79 = r21 * Scalar(0.6504495437466452) + r11 * Scalar(43.96699320448327) - r32 * s5;
-  const Vec r80 = -s5 * r33;
-  const Vec r81 = r79 * Scalar(6.4935064935064934);
-  const Vec r82 = r80 * Scalar(6.4935064935064934);
-  const Vec r83 = r81 * x.q[2] + r12;
-  const Vec r84 = r82 * x.q[2];
-  const Scalar t78 = Scalar(2) * qd[1];
-  const Vec r85 =
-      r47 * c4 - (r14 * Scalar(43.96699320448327) + r8 * Scalar(81.49519703882626)) + r63 * s4;
-  const Vec r86 = r64 * s4;
-  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
-  const Vec r87 = -r85 * Scalar(6.4935064935064934);
-  const Vec r88 = -r86 * Scalar(6.4935064935064934);
-  const Vec r89 = r81 * t0 - r87 * t1;
-  const Vec r90 = r82 * t0 - r88 * t1;
+  const Vec r71 = r22 - r54*s5 + r56*c5;
+  const Vec r72 = -s5*r55;
+  const Vec r73 = r59*c5 + (r22*t15 + r19*t14 + r26*t74) + r61*s5;
+  const Vec r74 = r62*s5 + r60*c5;
+  const Vec r75 = r22*t16 + r21*t72 - r28*t14 - r57 + r71*qd[3];
+  const Vec r76 = r72*qd[3] - r58;
+  const Vec r77 = r24*t73 + r19*t16 - r28*t15 - r69*qd[3] - r59*s5 + r61*c5;
+  const Vec r78 = r62*c5 - (r60*s5 + r70*qd[3]);
+  const Vec r79 = r21*Scalar(0.6504495437466452) + r11*Scalar(43.96699320448327) - r32*s5;
+  const Vec r80 = -s5*r33;
+  const Vec r81 = r79*Scalar(6.4935064935064934);
+  const Vec r82 = r80*Scalar(6.4935064935064934);
+  const Vec r83 = r81*x.q[2] + r12;
+  const Vec r84 = r82*x.q[2];
+  const Scalar t78 = Scalar(2)*qd[1];
+  const Vec r85 = r47*c4 - (r14*Scalar(43.96699320448327) + r8*Scalar(81.49519703882626)) + r63*s4;
+  const Vec r86 = r64*s4;
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r87 = -r85*Scalar(6.4935064935064934);
+  const Vec r88 = -r86*Scalar(6.4935064935064934);
+  const Vec r89 = r81*t0 - r87*t1;
+  const Vec r90 = r82*t0 - r88*t1;
   const Vec r91 = r65 + r85;
   const Vec r92 = r86 + r66;
-  const Vec r93 =
-      r9 * Scalar(185.70331603745453) + r7 * Scalar(81.49519703882626) - r47 * s4 + r63 * c4;
-  const Vec r94 = r64 * c4;
-  const Scalar t81 = t5 * Scalar(6.4935064935064934);
-  const Scalar t82 = -Scalar(2) * qd[0];
-  const Scalar t83 = t0 * Scalar(12.987012987012987);
-  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
-  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
-  const Vec r95 = r93 * t85 - r9 * Scalar(529.1895911612095);
-  const Vec r96 = r94 * t85;
-  const Vec r97 = r69 * c4 - r7 * Scalar(799.301269327399) + r71 * s4 + r95;
-  const Vec r98 = r72 * s4 + c4 * r70 + r96;
+  const Vec r93 = r9*Scalar(185.70331603745453) + r7*Scalar(81.49519703882626) - r47*s4 + r63*c4;
+  const Vec r94 = r64*c4;
+  const Scalar t81 = t5*Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2)*qd[0];
+  const Scalar t83 = t0*Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934)*x.q[2];
+  const Vec r95 = r93*t85 - r9*Scalar(529.1895911612095);
+  const Vec r96 = r94*t85;
+  const Vec r97 = r69*c4 - r7*Scalar(799.301269327399) + r71*s4 + r95;
+  const Vec r98 = r72*s4 + c4*r70 + r96;
   const Vec r99 = r97 + r79;
   const Vec r100 = r98 + r80;
-  const Vec r101 = r97 + (r95 - r7 * Scalar(802.283317398014));
+  const Vec r101 = r97 + (r95 - r7*Scalar(802.283317398014));
   const Vec r102 = r98 + r96;
-  const Vec r103 = r101 * qd[1] + (r73 + (r16 * t0 - r87 * t8));
-  const Vec r104 = r74 + (r102 * qd[1] - r88 * t8);
-  const Vec r105 = r67 * qd[1] + (r93 * t84 + (r81 * t8 + (r16 * t1 + r12 * t71))) + r89 * x.q[2] +
-                   r75 * c4 + r77 * s4;
-  const Vec r106 = r78 * s4 + (r76 * c4 + (r90 * x.q[2] + (r82 * t8 + r68 * qd[1] + r94 * t84)));
-  const Vec r107 = r103 * qd[0] + (t66 * r4 + (r91 * qdd[0] - r79 * Scalar(63.701298701298704)));
-  const Vec r108 = r104 * qd[0] + (r92 * qdd[0] - r80 * Scalar(63.701298701298704));
-  const Vec r109 = r75 * t0 +
-                   (r69 * t4 + (r47 * t10 + r63 * t6) + t48 * r14 + (r71 * qdd[1] + t45 * r10)) +
-                   r77 * qd[1] + (t51 * r8 + t52 * r7);
-  const Vec r110 = r78 * qd[1] + (r76 * t0 + (t6 * r64 + (t4 * r70 + r72 * qdd[1])));
-  const Vec r111 = r54 * t20 + t29 * r29 + (r56 * t17 + (t21 * r32 + t31 * r13)) + t37 * r23 +
-                   t39 * r18 + r59 * t16 + r61 * t14;
-  const Vec r112 = r60 * t16 + t20 * r55 + t21 * r33 + r62 * t14;
-  const Vec r113 = r89 * t0 + (r87 * qdd[1] + (r93 * t81 + r81 * t11)) + t69 * r1 - t63 * r7;
-  const Vec r114 = r90 * t0 + (r88 * qdd[1] + r82 * t11) + t81 * r94;
-  const Vec r115 = r103 * c2 + r93 * t82 + r105 * s2;
-  const Vec r116 = r104 * c2 + r94 * t82 + r106 * s2;
-  const Vec r117 = r101 * t1 + (r67 * t0 + (r83 * t78 + r85 * t79) - r75 * s4) + r77 * c4;
-  const Vec r118 = r78 * c4 + (r102 * t1 + (r84 * t78 + (r86 * t79 + r68 * t0)) - r76 * s4);
-  const Vec r119 = r85 * t80 + r93 * t83;
-  const Vec r120 = r86 * t80 + r94 * t83;
-  const Vec r121 = r73 + (r71 * t15 - r69 * t14);
-  const Vec r122 = r74 + (t15 * r72 - t14 * r70);
-  const Vec r123 = r57 + (r56 * t23 - r54 * t22);
-  const Vec r124 = r58 - t22 * r55;
-  const Vec r125 = r105 * qd[0] + (r99 * qdd[0] + r85 * Scalar(63.701298701298704)) - t67 * r4;
-  const Vec r126 = r106 * qd[0] + (r100 * qdd[0] + r86 * Scalar(63.701298701298704));
-  const Vec r127 = r63 * t10 - r47 * t6 - r69 * qdd[1] + t48 * r10 + (r71 * t4 - t45 * r14) -
-                   r75 * qd[1] + r77 * t0 + (t51 * r7 - t52 * r8);
-  const Vec r128 = r78 * t0 + (t10 * r64 + (t4 * r72 - r70 * qdd[1]) - r76 * qd[1]);
-  const Vec r129 = r29 * t31 - r32 * t13 - t29 * r13 - r54 * t17 + r56 * t20 - t37 * r18 +
-                   t39 * r23 - r59 * t14 + r61 * t16;
-  const Vec r130 = r62 * t16 - (r60 * t14 + (t13 * r33 + t17 * r55));
-  const Vec r131 = r125 * c2 - r107 * s2;
-  const Vec r132 = r126 * c2 - r108 * s2;
-  const Vec r133 = r127 * c4 - r109 * s4;
-  const Vec r134 = r128 * c4 - r110 * s4;
-  const Vec r135 = r129 * c5 - r111 * s5;
-  const Vec r136 = r130 * c5 - r112 * s5;
+  const Vec r103 = r101*qd[1] + (r73 + (r16*t0 - r87*t8));
+  const Vec r104 = r74 + (r102*qd[1] - r88*t8);
+  const Vec r105 = r67*qd[1] + (r93*t84 + (r81*t8 + (r16*t1 + r12*t71))) + r89*x.q[2] + r75*c4
+      + r77*s4;
+  const Vec r106 = r78*s4 + (r76*c4 + (r90*x.q[2] + (r82*t8 + r68*qd[1] + r94*t84)));
+  const Vec r107 = r103*qd[0] + (t66*r4 + (r91*qdd[0] - r79*Scalar(63.701298701298704)));
+  const Vec r108 = r104*qd[0] + (r92*qdd[0] - r80*Scalar(63.701298701298704));
+  const Vec r109 = r75*t0 + (r69*t4 + (r47*t10 + r63*t6) + t48*r14 + (r71*qdd[1] + t45*r10))
+      + r77*qd[1] + (t51*r8 + t52*r7);
+  const Vec r110 = r78*qd[1] + (r76*t0 + (t6*r64 + (t4*r70 + r72*qdd[1])));
+  const Vec r111 = r54*t20 + t29*r29 + (r56*t17 + (t21*r32 + t31*r13)) + t37*r23 + t39*r18 + r59*t16
+      + r61*t14;
+  const Vec r112 = r60*t16 + t20*r55 + t21*r33 + r62*t14;
+  const Vec r113 = r89*t0 + (r87*qdd[1] + (r93*t81 + r81*t11)) + t69*r1 - t63*r7;
+  const Vec r114 = r90*t0 + (r88*qdd[1] + r82*t11) + t81*r94;
+  const Vec r115 = r103*c2 + r93*t82 + r105*s2;
+  const Vec r116 = r104*c2 + r94*t82 + r106*s2;
+  const Vec r117 = r101*t1 + (r67*t0 + (r83*t78 + r85*t79) - r75*s4) + r77*c4;
+  const Vec r118 = r78*c4 + (r102*t1 + (r84*t78 + (r86*t79 + r68*t0)) - r76*s4);
+  const Vec r119 = r85*t80 + r93*t83;
+  const Vec r120 = r86*t80 + r94*t83;
+  const Vec r121 = r73 + (r71*t15 - r69*t14);
+  const Vec r122 = r74 + (t15*r72 - t14*r70);
+  const Vec r123 = r57 + (r56*t23 - r54*t22);
+  const Vec r124 = r58 - t22*r55;
+  const Vec r125 = r105*qd[0] + (r99*qdd[0] + r85*Scalar(63.701298701298704)) - t67*r4;
+  const Vec r126 = r106*qd[0] + (r100*qdd[0] + r86*Scalar(63.701298701298704));
+  const Vec r127 = r63*t10 - r47*t6 - r69*qdd[1] + t48*r10 + (r71*t4 - t45*r14) - r75*qd[1] + r77*t0
+      + (t51*r7 - t52*r8);
+  const Vec r128 = r78*t0 + (t10*r64 + (t4*r72 - r70*qdd[1]) - r76*qd[1]);
+  const Vec r129 = r29*t31 - r32*t13 - t29*r13 - r54*t17 + r56*t20 - t37*r18 + t39*r23 - r59*t14
+      + r61*t16;
+  const Vec r130 = r62*t16 - (r60*t14 + (t13*r33 + t17*r55));
+  const Vec r131 = r125*c2 - r107*s2;
+  const Vec r132 = r126*c2 - r108*s2;
+  const Vec r133 = r127*c4 - r109*s4;
+  const Vec r134 = r128*c4 - r110*s4;
+  const Vec r135 = r129*c5 - r111*s5;
+  const Vec r136 = r130*c5 - r112*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r131[0];
   dtau_dq[2] = r113[0];
@@ -4586,326 +4556,315 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r122[1];
   dtau_dqd[34] = r124[1];
   dtau_dqd[35] = r46[1];
-#else
+  #else
   using Vec = typename detail::Lanes<Scalar, 2>::type;
   Vec r0{};
   r0[0] = Scalar(1);
   Vec r1{};
   r1[1] = Scalar(1);
   // Link 2, outward
-  const Scalar t0 = s2 * qd[0];
-  const Scalar t1 = c2 * qd[0];
-  const Scalar t2 = t1 * qd[1];
-  const Scalar t3 = s2 * qdd[0];
+  const Scalar t0 = s2*qd[0];
+  const Scalar t1 = c2*qd[0];
+  const Scalar t2 = t1*qd[1];
+  const Scalar t3 = s2*qdd[0];
   const Scalar t4 = t2 + t3;
   // Link 3, outward
   const Scalar t5 = t4 + t2;
-  const Scalar t6 = t5 * (Scalar(6.4935064935064934) * x.q[2]) +
-                    (t0 * (Scalar(12.987012987012987) * qd[2]) - (qd[0] * qd[0]));
-  const Scalar t7 = c2 * qdd[0];
-  const Scalar t8 = t0 * x.q[2];
-  const Scalar t9 = qdd[1] * x.q[2] - t8 * t1;
-  const Scalar t10 = s2 * Scalar(63.701298701298704) - Scalar(12.987012987012987) * qd[1] * qd[2] +
-                     t7 - t9 * Scalar(6.4935064935064934);
-  const Scalar t11 = (qd[1] * qd[1]);
-  const Scalar t12 = t8 * t0 + (t11 * x.q[2] - qdd[2]);
-  const Scalar t13 = t12 * Scalar(6.4935064935064934) + (t3 - c2 * Scalar(63.701298701298704));
+  const Scalar t6 = t5*(Scalar(6.4935064935064934)*x.q[2])
+      + (t0*(Scalar(12.987012987012987)*qd[2]) - (qd[0]*qd[0]));
+  const Scalar t7 = c2*qdd[0];
+  const Scalar t8 = t0*x.q[2];
+  const Scalar t9 = qdd[1]*x.q[2] - t8*t1;
+  const Scalar t10 = s2*Scalar(63.701298701298704) - Scalar(12.987012987012987)*qd[1]*qd[2] + t7
+      - t9*Scalar(6.4935064935064934);
+  const Scalar t11 = (qd[1]*qd[1]);
+  const Scalar t12 = t8*t0 + (t11*x.q[2] - qdd[2]);
+  const Scalar t13 = t12*Scalar(6.4935064935064934) + (t3 - c2*Scalar(63.701298701298704));
   // Link 4, outward
-  const Scalar t14 = t0 * s4 + c4 * qd[1];
-  const Scalar t15 = t0 * c4 - s4 * qd[1];
+  const Scalar t14 = t0*s4 + c4*qd[1];
+  const Scalar t15 = t0*c4 - s4*qd[1];
   const Scalar t16 = t1 + qd[3];
-  const Scalar t17 = t15 * qd[3] + c4 * qdd[1] + t4 * s4;
-  const Scalar t18 = t4 * c4 - (t14 * qd[3] + s4 * qdd[1]);
-  const Scalar t19 = t0 * qd[1];
+  const Scalar t17 = t15*qd[3] + c4*qdd[1] + t4*s4;
+  const Scalar t18 = t4*c4 - (t14*qd[3] + s4*qdd[1]);
+  const Scalar t19 = t0*qd[1];
   const Scalar t20 = t7 + qdd[3] - t19;
-  const Scalar t21 = t10 * s4 + t6 * c4;
+  const Scalar t21 = t10*s4 + t6*c4;
   // Link 5, outward
-  const Scalar t22 = t14 * c5 + t16 * s5;
-  const Scalar t23 = t16 * c5 - t14 * s5;
+  const Scalar t22 = t14*c5 + t16*s5;
+  const Scalar t23 = t16*c5 - t14*s5;
   const Scalar t24 = qd[4] - t15;
-  const Scalar t25 = t17 * c5 + (t23 * qd[4] + t20 * s5);
-  const Scalar t26 = t20 * c5 - t22 * qd[4] - t17 * s5;
+  const Scalar t25 = t17*c5 + (t23*qd[4] + t20*s5);
+  const Scalar t26 = t20*c5 - t22*qd[4] - t17*s5;
   const Scalar t27 = qdd[4] - t18;
-  const Scalar t28 = t22 * t23;
+  const Scalar t28 = t22*t23;
   const Scalar t29 = t28 - t27;
-  const Scalar t30 = (t24 * t24);
-  const Scalar t31 = (t22 * t22) + t30;
-  const Scalar t32 = t10 * c4 - t6 * s4;
+  const Scalar t30 = (t24*t24);
+  const Scalar t31 = (t22*t22) + t30;
+  const Scalar t32 = t10*c4 - t6*s4;
   // Link 6, outward
   const Scalar t33 = t23 + qd[5];
-  const Scalar t34 = t33 * Scalar(2.8044197655505076);
+  const Scalar t34 = t33*Scalar(2.8044197655505076);
   const Scalar t35 = t26 + qdd[5];
   // Link 5, inward
-  const Scalar t36 = t23 * t24;
-  const Scalar t37 = (t23 * t23) - t30 - t36 * Scalar(984.2161235440387) + t34 * t24 -
-                     t25 * Scalar(980.4768971899714) + t32 * Scalar(309.90891244601494);
-  const Scalar t38 = t22 * t24;
-  const Scalar t39 = t35 * Scalar(2.8044197655505076) + (t29 - t38 * Scalar(3.7392263540673434));
-  const Scalar t40 = t34 * t22 - (t26 + t38);
-  const Scalar t41 = t21 * c5 - t13 * s5;
-  const Scalar t42 = t28 - t27 * Scalar(1.0038136812451002) - t40 * Scalar(0.0010199118437833482) +
-                     t41 * Scalar(0.3160797702977073);
+  const Scalar t36 = t23*t24;
+  const Scalar t37 = (t23*t23) - t30 - t36*Scalar(984.2161235440387) + t34*t24
+      - t25*Scalar(980.4768971899714) + t32*Scalar(309.90891244601494);
+  const Scalar t38 = t22*t24;
+  const Scalar t39 = t35*Scalar(2.8044197655505076) + (t29 - t38*Scalar(3.7392263540673434));
+  const Scalar t40 = t34*t22 - (t26 + t38);
+  const Scalar t41 = t21*c5 - t13*s5;
+  const Scalar t42 = t28 - t27*Scalar(1.0038136812451002) - t40*Scalar(0.0010199118437833482)
+      + t41*Scalar(0.3160797702977073);
   // Link 4, inward
-  const Scalar t43 = t29 * c5 + t31 * s5;
-  const Scalar t44 = t20 - t14 * t15;
-  const Scalar t45 = t43 * Scalar(9.499338099020386) - t44;
-  const Scalar t46 = (t16 * t16);
+  const Scalar t43 = t29*c5 + t31*s5;
+  const Scalar t44 = t20 - t14*t15;
+  const Scalar t45 = t43*Scalar(9.499338099020386) - t44;
+  const Scalar t46 = (t16*t16);
   const Scalar t47 = t25 + t36;
-  const Scalar t48 = t47 * Scalar(9.499338099020386) + ((t14 * t14) + t46);
-  const Scalar t49 = t37 * c5 + t39 * s5;
-  const Scalar t50 = t17 + t15 * t16;
-  const Scalar t51 =
-      t49 * Scalar(0.019937600644122384) +
-      (t13 * Scalar(0.6504495437466452) + (t46 - (t15 * t15)) - t50 * Scalar(1.2240417934037098));
-  const Scalar t52 = -(t42 * Scalar(19.54835681696189) + t44);
-  const Scalar t53 = t18 + t14 * t16;
-  const Scalar t54 = t39 * c5 - t37 * s5;
-  const Scalar t55 = t54 * Scalar(0.030652032637735575) +
-                     (t44 * Scalar(1.8818397294171718) - t21 + t53 * Scalar(1.5373982649598217));
+  const Scalar t48 = t47*Scalar(9.499338099020386) + ((t14*t14) + t46);
+  const Scalar t49 = t37*c5 + t39*s5;
+  const Scalar t50 = t17 + t15*t16;
+  const Scalar t51 = t49*Scalar(0.019937600644122384)
+      + (t13*Scalar(0.6504495437466452) + (t46 - (t15*t15)) - t50*Scalar(1.2240417934037098));
+  const Scalar t52 = -(t42*Scalar(19.54835681696189) + t44);
+  const Scalar t53 = t18 + t14*t16;
+  const Scalar t54 = t39*c5 - t37*s5;
+  const Scalar t55 = t54*Scalar(0.030652032637735575)
+      + (t44*Scalar(1.8818397294171718) - t21 + t53*Scalar(1.5373982649598217));
   // Link 3, inward
-  const Scalar t56 = t0 * t1;
+  const Scalar t56 = t0*t1;
   const Scalar t57 = qdd[1] - t56;
-  const Scalar t58 =
-      t48 * c4 - (t10 * Scalar(43.96699320448327) + t57 * Scalar(125.2905745300503)) - t45 * s4;
-  const Scalar t59 = t31 * c5 - t29 * s5;
-  const Scalar t60 = (t0 * t0) + t11;
-  const Scalar t61 = t59 * Scalar(9.499338099020386) +
-                     (t13 * Scalar(43.96699320448327) - t60 * Scalar(125.2905745300503) - t50);
-  const Scalar t62 = t45 * c4 + t48 * s4;
-  const Scalar t63 = t62 * Scalar(4.2236983360171765) +
-                     (t6 * Scalar(185.70331603745453) - t5 * Scalar(529.1895911612095));
+  const Scalar t58 = t48*c4 - (t10*Scalar(43.96699320448327) + t57*Scalar(125.2905745300503))
+      - t45*s4;
+  const Scalar t59 = t31*c5 - t29*s5;
+  const Scalar t60 = (t0*t0) + t11;
+  const Scalar t61 = t59*Scalar(9.499338099020386)
+      + (t13*Scalar(43.96699320448327) - t60*Scalar(125.2905745300503) - t50);
+  const Scalar t62 = t45*c4 + t48*s4;
+  const Scalar t63 = t62*Scalar(4.2236983360171765)
+      + (t6*Scalar(185.70331603745453) - t5*Scalar(529.1895911612095));
   // Link 2, inward
-  const Scalar t65 = t51 * s4 +
-                     (t6 * Scalar(81.49519703882626) -
-                      (t4 * Scalar(799.301269327399) + t2 * Scalar(802.283317398014))) +
-                     t52 * c4 - t63 * x.q[2];
-  const Scalar t66 = t58 + t19 * Scalar(4.584595529790128) - t55;
+  const Scalar t65 = t51*s4
+      + (t6*Scalar(81.49519703882626) - (t4*Scalar(799.301269327399) + t2*Scalar(802.283317398014)))
+      + t52*c4 - t63*x.q[2];
+  const Scalar t66 = t58 + t19*Scalar(4.584595529790128) - t55;
   const Scalar t67 = t61 - t65*Scalar(1.5373982649598217);
-  const Scalar t69 = t58 * Scalar(0.022662);
-  const Scalar t70 = Scalar(0.022662) * x.q[2];
-  const Vec r2 = -Scalar(0.003489948) * r0;
-  const Vec r3 = -s2 * r2;
-  const Vec r4 = c2 * r2;
-  const Vec r5 = -r3 * Scalar(1.5373982649598217);
-  const Vec r6 = -Scalar(0.00536544) * r1;
-  const Vec r7 = -r5 * x.q[2];
-  const Vec r8 = r7 * Scalar(4.2236983360171765);
-  const Vec r9 = -Scalar(0.022662) * r0;
-  const Vec r10 = -r3 * Scalar(125.2905745300503);
-  const Vec r11 = -r9 * Scalar(125.2905745300503);
-  const Scalar t71 = t0 * Scalar(2);
-  const Vec r12 = r3 * Scalar(9.499338099020386);
-  const Vec r13 = r9 * Scalar(9.499338099020386);
-  const Vec r14 = r4 + t70 * r1;
-  const Vec r15 = -r14 * Scalar(125.2905745300503);
-  const Vec r16 = -(r15 + Scalar(4.2886030025) * r1);
+  const Scalar t69 = t58*Scalar(0.022662);
+  const Scalar t70 = Scalar(0.022662)*x.q[2];
+  const Vec r2 = -Scalar(0.003489948)*r0;
+  const Vec r3 = -s2*r2;
+  const Vec r4 = c2*r2;
+  const Vec r5 = -r3*Scalar(1.5373982649598217);
+  const Vec r6 = -Scalar(0.00536544)*r1;
+  const Vec r7 = -r5*x.q[2];
+  const Vec r8 = r7*Scalar(4.2236983360171765);
+  const Vec r9 = -Scalar(0.022662)*r0;
+  const Vec r10 = -r3*Scalar(125.2905745300503);
+  const Vec r11 = -r9*Scalar(125.2905745300503);
+  const Scalar t71 = t0*Scalar(2);
+  const Vec r12 = r3*Scalar(9.499338099020386);
+  const Vec r13 = r9*Scalar(9.499338099020386);
+  const Vec r14 = r4 + t70*r1;
+  const Vec r15 = -r14*Scalar(125.2905745300503);
+  const Vec r16 = -(r15 + Scalar(4.2886030025)*r1);
   const Vec r17 = -r4;
-  const Vec r18 = Scalar(0.003489948) * r1;
-  const Vec r19 = r17 * Scalar(0.030652032637735575);
-  const Vec r20 = r18 * Scalar(0.030652032637735575);
-  const Vec r21 = r17 * Scalar(1.5373982649598217);
-  const Vec r22 = r18 * Scalar(1.5373982649598217);
-  const Vec r23 = r5 * c4 - s4 * r6;
-  const Vec r24 = r5 * s4 + c4 * r6;
-  const Scalar t72 = -t15 * Scalar(2);
-  const Vec r25 = -(r24 * Scalar(1.2240417934037098) + r3);
+  const Vec r18 = Scalar(0.003489948)*r1;
+  const Vec r19 = r17*Scalar(0.030652032637735575);
+  const Vec r20 = r18*Scalar(0.030652032637735575);
+  const Vec r21 = r17*Scalar(1.5373982649598217);
+  const Vec r22 = r18*Scalar(1.5373982649598217);
+  const Vec r23 = r5*c4 - s4*r6;
+  const Vec r24 = r5*s4 + c4*r6;
+  const Scalar t72 = -t15*Scalar(2);
+  const Vec r25 = -(r24*Scalar(1.2240417934037098) + r3);
   const Vec r26 = -r9;
-  const Vec r27 = r24 * Scalar(0.019937600644122384);
-  const Vec r28 = r8 * s4 + r14 * c4;
-  const Scalar t73 = t14 * Scalar(2);
-  const Vec r29 = r28 * Scalar(9.499338099020386);
+  const Vec r27 = r24*Scalar(0.019937600644122384);
+  const Vec r28 = r8*s4 + r14*c4;
+  const Scalar t73 = t14*Scalar(2);
+  const Vec r29 = r28*Scalar(9.499338099020386);
   const Vec r30 = r28 + r24;
-  const Scalar t74 = t16 * Scalar(2);
-  const Vec r31 = r8 * c4 - r14 * s4;
-  const Vec r32 = r17 * Scalar(1.8818397294171718) - r23 - r31;
-  const Vec r33 = r18 * Scalar(1.8818397294171718);
-  const Vec r34 = r31 * Scalar(9.499338099020386);
-  const Vec r35 = -r23 * Scalar(19.54835681696189);
-  const Vec r36 = -Scalar(0.1048855356) * r0;
-  const Vec r37 = r35 * Scalar(0.3160797702977073);
-  const Vec r38 = r36 * Scalar(0.3160797702977073);
-  const Vec r39 = -r35 * Scalar(0.0010199118437833482);
-  const Vec r40 = -r36 * Scalar(0.0010199118437833482);
-  const Vec r41 = r27 * s5 + r19 * c5;
-  const Vec r42 = c5 * r20;
-  const Vec r43 = -(r41 * Scalar(3.7392263540673434) + r39);
-  const Vec r44 = -r42 * Scalar(3.7392263540673434);
+  const Scalar t74 = t16*Scalar(2);
+  const Vec r31 = r8*c4 - r14*s4;
+  const Vec r32 = r17*Scalar(1.8818397294171718) - r23 - r31;
+  const Vec r33 = r18*Scalar(1.8818397294171718);
+  const Vec r34 = r31*Scalar(9.499338099020386);
+  const Vec r35 = -r23*Scalar(19.54835681696189);
+  const Vec r36 = -Scalar(0.1048855356)*r0;
+  const Vec r37 = r35*Scalar(0.3160797702977073);
+  const Vec r38 = r36*Scalar(0.3160797702977073);
+  const Vec r39 = -r35*Scalar(0.0010199118437833482);
+  const Vec r40 = -r36*Scalar(0.0010199118437833482);
+  const Vec r41 = r27*s5 + r19*c5;
+  const Vec r42 = c5*r20;
+  const Vec r43 = -(r41*Scalar(3.7392263540673434) + r39);
+  const Vec r44 = -r42*Scalar(3.7392263540673434);
   const Vec r45 = -r40;
-  const Vec r46 = r27 * c5 - r19 * s5;
-  const Vec r47 = -s5 * r20;
-  const Scalar t75 = t23 * Scalar(2);
-  const Vec r48 = r29 - r46 * Scalar(984.2161235440387);
-  const Vec r49 = -r47 * Scalar(984.2161235440387);
-  const Vec r50 = r41 * Scalar(2.8044197655505076);
-  const Vec r51 = r42 * Scalar(2.8044197655505076);
-  const Vec r52 = Scalar(0.0003) * r1;
-  const Vec r53 = r46 * t24 + r39 * t22;
-  const Vec r54 = t24 * r47;
-  const Vec r55 = t22 * r40;
-  const Vec r56 = r53 * Scalar(2.8044197655505076);
-  const Vec r57 = r54 * Scalar(2.8044197655505076);
-  const Vec r58 = r55 * Scalar(2.8044197655505076);
-  const Vec r59 = r46 * Scalar(309.90891244601494);
-  const Vec r60 = r47 * Scalar(309.90891244601494);
-  const Vec r61 = r34 * s5 + r12 * c5;
-  const Vec r62 = c5 * r13;
-  const Scalar t76 = t22 * Scalar(2);
+  const Vec r46 = r27*c5 - r19*s5;
+  const Vec r47 = -s5*r20;
+  const Scalar t75 = t23*Scalar(2);
+  const Vec r48 = r29 - r46*Scalar(984.2161235440387);
+  const Vec r49 = -r47*Scalar(984.2161235440387);
+  const Vec r50 = r41*Scalar(2.8044197655505076);
+  const Vec r51 = r42*Scalar(2.8044197655505076);
+  const Vec r52 = Scalar(0.0003)*r1;
+  const Vec r53 = r46*t24 + r39*t22;
+  const Vec r54 = t24*r47;
+  const Vec r55 = t22*r40;
+  const Vec r56 = r53*Scalar(2.8044197655505076);
+  const Vec r57 = r54*Scalar(2.8044197655505076);
+  const Vec r58 = r55*Scalar(2.8044197655505076);
+  const Vec r59 = r46*Scalar(309.90891244601494);
+  const Vec r60 = r47*Scalar(309.90891244601494);
+  const Vec r61 = r34*s5 + r12*c5;
+  const Vec r62 = c5*r13;
+  const Scalar t76 = t22*Scalar(2);
   const Vec r63 = r61 - r46;
   const Vec r64 = r62 - r47;
-  const Scalar t77 = t24 * Scalar(2);
-  const Vec r65 = r34 * c5 + (r41 - r12 * s5);
-  const Vec r66 = r42 - s5 * r13;
+  const Scalar t77 = t24*Scalar(2);
+  const Vec r65 = r34*c5 + (r41 - r12*s5);
+  const Vec r66 = r42 - s5*r13;
   const Vec r67 = r65 + r35;
-  const Vec r68 = -(r65 + r35 * Scalar(1.0038136812451002));
+  const Vec r68 = -(r65 + r35*Scalar(1.0038136812451002));
   const Vec r69 = -r66;
-  const Vec r70 = -r36 * Scalar(1.0038136812451002);
+  const Vec r70 = -r36*Scalar(1.0038136812451002);
   const Vec r71 = r50 - r39;
   const Vec r72 = r52 - r40;
-  const Vec r73 = r29 - r46 * Scalar(980.4768971899714);
-  const Vec r74 = -r47 * Scalar(980.4768971899714);
-  const Vec r75 = r43 * t22 + r46 * t34 + r48 * t23 + r63 * t77;
-  const Vec r76 = t22 * r44 + t23 * r49 + t77 * r64 + t34 * r47;
-  const Vec r77 = t22 * r45;
-  const Vec r78 = r48 * t24 + r46 * t75 + (r56 + r73 * qd[4]) + r67 * t22;
-  const Vec r79 = r57 + t22 * r66 + (t24 * r49 + r74 * qd[4]) + t75 * r47;
-  const Vec r80 = r58 + t22 * r36;
-  const Vec r81 = r43 * t24 + t34 * r39 + (r61 * t76 - r71 * qd[4]) + r67 * t23;
-  const Vec r82 = t23 * r66 + (t24 * r44 - r51 * qd[4]) + t76 * r62;
-  const Vec r83 = t34 * r40 + (t23 * r36 + (t24 * r45 - r72 * qd[4]));
-  const Vec r84 = r37 * c5 - r17;
+  const Vec r73 = r29 - r46*Scalar(980.4768971899714);
+  const Vec r74 = -r47*Scalar(980.4768971899714);
+  const Vec r75 = r43*t22 + r46*t34 + r48*t23 + r63*t77;
+  const Vec r76 = t22*r44 + t23*r49 + t77*r64 + t34*r47;
+  const Vec r77 = t22*r45;
+  const Vec r78 = r48*t24 + r46*t75 + (r56 + r73*qd[4]) + r67*t22;
+  const Vec r79 = r57 + t22*r66 + (t24*r49 + r74*qd[4]) + t75*r47;
+  const Vec r80 = r58 + t22*r36;
+  const Vec r81 = r43*t24 + t34*r39 + (r61*t76 - r71*qd[4]) + r67*t23;
+  const Vec r82 = t23*r66 + (t24*r44 - r51*qd[4]) + t76*r62;
+  const Vec r83 = t34*r40 + (t23*r36 + (t24*r45 - r72*qd[4]));
+  const Vec r84 = r37*c5 - r17;
   const Vec r85 = -r18;
-  const Vec r86 = c5 * r38;
-  const Vec r87 = r71 * c5 + r32 + r73 * s5;
-  const Vec r88 = r51 * c5 + r33 + r74 * s5;
-  const Vec r89 = c5 * r72;
-  const Vec r90 = r4 * Scalar(4.584595529790128) - r87;
+  const Vec r86 = c5*r38;
+  const Vec r87 = r71*c5 + r32 + r73*s5;
+  const Vec r88 = r51*c5 + r33 + r74*s5;
+  const Vec r89 = c5*r72;
+  const Vec r90 = r4*Scalar(4.584595529790128) - r87;
   const Vec r91 = -r88;
   const Vec r92 = -r89;
   const Vec r93 = r21 - r68;
   const Vec r94 = r22 - r69;
   const Vec r95 = -r70;
-  const Vec r96 = r25 - r71 * s5 + r73 * c5;
-  const Vec r97 = r26 - r51 * s5 + r74 * c5;
-  const Vec r98 = -s5 * r72;
-  const Vec r99 = r78 * c5 + (r25 * t15 + t14 * r21 + r30 * t74) + r81 * s5;
-  const Vec r100 = r79 * c5 + (r82 * s5 + (t14 * r22 + t15 * r26));
-  const Vec r101 = r83 * s5 + r80 * c5;
-  const Vec r102 = r25 * t16 + r24 * t72 - r32 * t14 - r75 + r96 * qd[3];
-  const Vec r103 = r97 * qd[3] + (t16 * r26 - t14 * r33) - r76;
-  const Vec r104 = r98 * qd[3] - r77;
-  const Vec r105 = r28 * t73 + r21 * t16 - r32 * t15 - r93 * qd[3] - r78 * s5 + r81 * c5;
-  const Vec r106 = r82 * c5 + (t16 * r22 - r94 * qd[3] - t15 * r33) - r79 * s5;
-  const Vec r107 = r83 * c5 - (r80 * s5 + r95 * qd[3]);
-  const Vec r108 = r24 * Scalar(0.6504495437466452) + r3 * Scalar(43.96699320448327) - r37 * s5;
-  const Vec r109 = r9 * Scalar(43.96699320448327);
-  const Vec r110 = -s5 * r38;
-  const Vec r111 = r108 * Scalar(6.4935064935064934);
-  const Vec r112 = r109 * Scalar(6.4935064935064934);
-  const Vec r113 = r110 * Scalar(6.4935064935064934);
-  const Vec r114 = r111 * x.q[2] + r10;
-  const Vec r115 = r112 * x.q[2] + r11;
-  const Vec r116 = r113 * x.q[2];
-  const Scalar t78 = Scalar(2) * qd[1];
-  const Vec r117 =
-      r59 * c4 - (r14 * Scalar(43.96699320448327) + r6 * Scalar(81.49519703882626)) + r84 * s4;
-  const Vec r118 = r60 * c4 + s4 * r85;
-  const Vec r119 = r86 * s4;
-  const Scalar t79 = -Scalar(12.987012987012987) * qd[2];
-  const Scalar t80 = -Scalar(12.987012987012987) * qd[1];
-  const Vec r120 = -r117 * Scalar(6.4935064935064934);
-  const Vec r121 = -r118 * Scalar(6.4935064935064934);
-  const Vec r122 = -r119 * Scalar(6.4935064935064934);
-  const Vec r123 = r111 * t0 - r120 * t1;
-  const Vec r124 = t0 * r112 - r121 * t1;
-  const Vec r125 = r113 * t0 - r122 * t1;
+  const Vec r96 = r25 - r71*s5 + r73*c5;
+  const Vec r97 = r26 - r51*s5 + r74*c5;
+  const Vec r98 = -s5*r72;
+  const Vec r99 = r78*c5 + (r25*t15 + t14*r21 + r30*t74) + r81*s5;
+  const Vec r100 = r79*c5 + (r82*s5 + (t14*r22 + t15*r26));
+  const Vec r101 = r83*s5 + r80*c5;
+  const Vec r102 = r25*t16 + r24*t72 - r32*t14 - r75 + r96*qd[3];
+  const Vec r103 = r97*qd[3] + (t16*r26 - t14*r33) - r76;
+  const Vec r104 = r98*qd[3] - r77;
+  const Vec r105 = r28*t73 + r21*t16 - r32*t15 - r93*qd[3] - r78*s5 + r81*c5;
+  const Vec r106 = r82*c5 + (t16*r22 - r94*qd[3] - t15*r33) - r79*s5;
+  const Vec r107 = r83*c5 - (r80*s5 + r95*qd[3]);
+  const Vec r108 = r24*Scalar(0.6504495437466452) + r3*Scalar(43.96699320448327) - r37*s5;
+  const Vec r109 = r9*Scalar(43.96699320448327);
+  const Vec r110 = -s5*r38;
+  const Vec r111 = r108*Scalar(6.4935064935064934);
+  const Vec r112 = r109*Scalar(6.4935064935064934);
+  const Vec r113 = r110*Scalar(6.4935064935064934);
+  const Vec r114 = r111*x.q[2] + r10;
+  const Vec r115 = r112*x.q[2] + r11;
+  const Vec r116 = r113*x.q[2];
+  const Scalar t78 = Scalar(2)*qd[1];
+  const Vec r117 = r59*c4 - (r14*Scalar(43.96699320448327) + r6*Scalar(81.49519703882626)) + r84*s4;
+  const Vec r118 = r60*c4 + s4*r85;
+  const Vec r119 = r86*s4;
+  const Scalar t79 = -Scalar(12.987012987012987)*qd[2];
+  const Scalar t80 = -Scalar(12.987012987012987)*qd[1];
+  const Vec r120 = -r117*Scalar(6.4935064935064934);
+  const Vec r121 = -r118*Scalar(6.4935064935064934);
+  const Vec r122 = -r119*Scalar(6.4935064935064934);
+  const Vec r123 = r111*t0 - r120*t1;
+  const Vec r124 = t0*r112 - r121*t1;
+  const Vec r125 = r113*t0 - r122*t1;
   const Vec r126 = r87 + r117;
   const Vec r127 = r88 + r118;
   const Vec r128 = r119 + r89;
-  const Vec r129 =
-      r7 * Scalar(185.70331603745453) + r5 * Scalar(81.49519703882626) - r59 * s4 + r84 * c4;
-  const Vec r130 = c4 * r85 - r60 * s4;
-  const Vec r131 = r86 * c4;
-  const Scalar t81 = t5 * Scalar(6.4935064935064934);
-  const Scalar t82 = -Scalar(2) * qd[0];
-  const Scalar t83 = t0 * Scalar(12.987012987012987);
-  const Scalar t84 = Scalar(12.987012987012987) * qd[2];
-  const Scalar t85 = Scalar(6.4935064935064934) * x.q[2];
-  const Vec r132 = r129 * t85 - r7 * Scalar(529.1895911612095);
-  const Vec r133 = r130 * t85;
-  const Vec r134 = r131 * t85;
-  const Vec r135 = r132 + (r93 * c4 - r5 * Scalar(799.301269327399)) + r96 * s4;
-  const Vec r136 = r133 + r94 * c4 + r97 * s4;
-  const Vec r137 = r134 + (r98 * s4 + c4 * r95);
+  const Vec r129 = r7*Scalar(185.70331603745453) + r5*Scalar(81.49519703882626) - r59*s4 + r84*c4;
+  const Vec r130 = c4*r85 - r60*s4;
+  const Vec r131 = r86*c4;
+  const Scalar t81 = t5*Scalar(6.4935064935064934);
+  const Scalar t82 = -Scalar(2)*qd[0];
+  const Scalar t83 = t0*Scalar(12.987012987012987);
+  const Scalar t84 = Scalar(12.987012987012987)*qd[2];
+  const Scalar t85 = Scalar(6.4935064935064934)*x.q[2];
+  const Vec r132 = r129*t85 - r7*Scalar(529.1895911612095);
+  const Vec r133 = r130*t85;
+  const Vec r134 = r131*t85;
+  const Vec r135 = r132 + (r93*c4 - r5*Scalar(799.301269327399)) + r96*s4;
+  const Vec r136 = r133 + r94*c4 + r97*s4;
+  const Vec r137 = r134 + (r98*s4 + c4*r95);
   const Vec r138 = r135 + r108;
   const Vec r139 = r136 + r109;
   const Vec r140 = r137 + r110;
-  const Vec r141 = r135 + (r132 - r5 * Scalar(802.283317398014));
+  const Vec r141 = r135 + (r132 - r5*Scalar(802.283317398014));
   const Vec r142 = r136 + r133;
   const Vec r143 = r137 + r134;
-  const Vec r144 = r141 * qd[1] + (r99 + (r16 * t0 - r120 * t8));
-  const Vec r145 = r100 + (r142 * qd[1] - r121 * t8);
-  const Vec r146 = r101 + (r143 * qd[1] - r122 * t8);
-  const Vec r147 =
-      r102 * c4 +
-      (r123 * x.q[2] + (r90 * qd[1] + (r129 * t84 + (r111 * t8 + (r16 * t1 + r10 * t71))))) +
-      r105 * s4;
-  const Vec r148 = r103 * c4 +
-                   (r124 * x.q[2] + (r130 * t84 + (t71 * r11 + t8 * r112) + r91 * qd[1])) +
-                   r106 * s4;
-  const Vec r149 =
-      r107 * s4 + (r104 * c4 + (r125 * x.q[2] + (r113 * t8 + r92 * qd[1] + r131 * t84)));
-  const Vec r150 = r144 * qd[0] + (t66 * r2 + (r126 * qdd[0] - r108 * Scalar(63.701298701298704)));
-  const Vec r151 = r145 * qd[0] + (r127 * qdd[0] - r109 * Scalar(63.701298701298704));
-  const Vec r152 = r146 * qd[0] + (r128 * qdd[0] - r110 * Scalar(63.701298701298704));
-  const Vec r153 = r102 * t0 +
-                   (r93 * t4 + (r59 * t10 + r84 * t6) + t48 * r14 + (r96 * qdd[1] + t45 * r8)) +
-                   r105 * qd[1] + (t51 * r6 + t52 * r5);
-  const Vec r154 = r103 * t0 + (r97 * qdd[1] + r94 * t4 + t10 * r60 + t6 * r85) + r106 * qd[1];
-  const Vec r155 = r107 * qd[1] + (r104 * t0 + (t6 * r86 + (t4 * r95 + r98 * qdd[1])));
-  const Vec r156 = r71 * t20 + t29 * r34 + (r73 * t17 + (t21 * r37 + t31 * r12)) + t37 * r27 +
-                   t39 * r19 + r78 * t16 + r81 * t14;
-  const Vec r157 = t39 * r20 + (r79 * t16 + (r82 * t14 + (t17 * r74 + t20 * r51 + t31 * r13)));
-  const Vec r158 = r80 * t16 + t20 * r72 + t21 * r38 + r83 * t14;
-  const Vec r159 = r123 * t0 + (r120 * qdd[1] + (r129 * t81 + r111 * t11)) + t69 * r1 - t63 * r5;
-  const Vec r160 = r121 * qdd[1] + r112 * t11 + t81 * r130 + r124 * t0;
-  const Vec r161 = r125 * t0 + (r122 * qdd[1] + r113 * t11) + t81 * r131;
-  const Vec r162 = r144 * c2 + r129 * t82 + r147 * s2;
-  const Vec r163 = r145 * c2 + r130 * t82 + r148 * s2;
-  const Vec r164 = r146 * c2 + r131 * t82 + r149 * s2;
-  const Vec r165 = r105 * c4 + r141 * t1 + (r90 * t0 + (r114 * t78 + r117 * t79) - r102 * s4);
-  const Vec r166 = r106 * c4 + (r142 * t1 + (r118 * t79 + r115 * t78 + r91 * t0) - r103 * s4);
-  const Vec r167 = r107 * c4 + (r143 * t1 + (r116 * t78 + (r119 * t79 + r92 * t0)) - r104 * s4);
-  const Vec r168 = r117 * t80 + r129 * t83;
-  const Vec r169 = r118 * t80 + r130 * t83;
-  const Vec r170 = r119 * t80 + r131 * t83;
-  const Vec r171 = r99 + (r96 * t15 - r93 * t14);
-  const Vec r172 = r100 + (r97 * t15 - r94 * t14);
-  const Vec r173 = r101 + (t15 * r98 - t14 * r95);
-  const Vec r174 = r75 + (r73 * t23 - r71 * t22);
-  const Vec r175 = r76 + (t23 * r74 - t22 * r51);
-  const Vec r176 = r77 - t22 * r72;
-  const Vec r177 = r147 * qd[0] + (r138 * qdd[0] + r117 * Scalar(63.701298701298704)) - t67 * r2;
-  const Vec r178 = r148 * qd[0] + (r139 * qdd[0] + r118 * Scalar(63.701298701298704));
-  const Vec r179 = r149 * qd[0] + (r140 * qdd[0] + r119 * Scalar(63.701298701298704));
-  const Vec r180 =
-      r105 * t0 +
-      (r84 * t10 - r59 * t6 - r93 * qdd[1] + t48 * r8 + (r96 * t4 - t45 * r14) - r102 * qd[1]) +
-      (t51 * r5 - t52 * r6);
-  const Vec r181 = r106 * t0 + (r97 * t4 - r94 * qdd[1] + t10 * r85 - t6 * r60 - r103 * qd[1]);
-  const Vec r182 = r107 * t0 + (t10 * r86 + (t4 * r98 - r95 * qdd[1]) - r104 * qd[1]);
-  const Vec r183 = r34 * t31 - r37 * t13 - t29 * r12 - r71 * t17 + r73 * t20 - t37 * r19 +
-                   t39 * r27 - r78 * t14 + r81 * t16;
-  const Vec r184 = r82 * t16 + (t20 * r74 - t17 * r51) - (r79 * t14 + t29 * r13) - t37 * r20;
-  const Vec r185 = r83 * t16 - (r80 * t14 + (t13 * r38 + t17 * r72));
-  const Vec r186 = r177 * c2 - r150 * s2;
-  const Vec r187 = r178 * c2 - r151 * s2;
-  const Vec r188 = r179 * c2 - r152 * s2;
-  const Vec r189 = r180 * c4 - r153 * s4;
-  const Vec r190 = r181 * c4 - r154 * s4;
-  const Vec r191 = r182 * c4 - r155 * s4;
-  const Vec r192 = r183 * c5 - r156 * s5;
-  const Vec r193 = r184 * c5 - r157 * s5;
-  const Vec r194 = r185 * c5 - r158 * s5;
+  const Vec r144 = r141*qd[1] + (r99 + (r16*t0 - r120*t8));
+  const Vec r145 = r100 + (r142*qd[1] - r121*t8);
+  const Vec r146 = r101 + (r143*qd[1] - r122*t8);
+  const Vec r147 = r102*c4
+      + (r123*x.q[2] + (r90*qd[1] + (r129*t84 + (r111*t8 + (r16*t1 + r10*t71))))) + r105*s4;
+  const Vec r148 = r103*c4 + (r124*x.q[2] + (r130*t84 + (t71*r11 + t8*r112) + r91*qd[1])) + r106*s4;
+  const Vec r149 = r107*s4 + (r104*c4 + (r125*x.q[2] + (r113*t8 + r92*qd[1] + r131*t84)));
+  const Vec r150 = r144*qd[0] + (t66*r2 + (r126*qdd[0] - r108*Scalar(63.701298701298704)));
+  const Vec r151 = r145*qd[0] + (r127*qdd[0] - r109*Scalar(63.701298701298704));
+  const Vec r152 = r146*qd[0] + (r128*qdd[0] - r110*Scalar(63.701298701298704));
+  const Vec r153 = r102*t0 + (r93*t4 + (r59*t10 + r84*t6) + t48*r14 + (r96*qdd[1] + t45*r8))
+      + r105*qd[1] + (t51*r6 + t52*r5);
+  const Vec r154 = r103*t0 + (r97*qdd[1] + r94*t4 + t10*r60 + t6*r85) + r106*qd[1];
+  const Vec r155 = r107*qd[1] + (r104*t0 + (t6*r86 + (t4*r95 + r98*qdd[1])));
+  const Vec r156 = r71*t20 + t29*r34 + (r73*t17 + (t21*r37 + t31*r12)) + t37*r27 + t39*r19 + r78*t16
+      + r81*t14;
+  const Vec r157 = t39*r20 + (r79*t16 + (r82*t14 + (t17*r74 + t20*r51 + t31*r13)));
+  const Vec r158 = r80*t16 + t20*r72 + t21*r38 + r83*t14;
+  const Vec r159 = r123*t0 + (r120*qdd[1] + (r129*t81 + r111*t11)) + t69*r1 - t63*r5;
+  const Vec r160 = r121*qdd[1] + r112*t11 + t81*r130 + r124*t0;
+  const Vec r161 = r125*t0 + (r122*qdd[1] + r113*t11) + t81*r131;
+  const Vec r162 = r144*c2 + r129*t82 + r147*s2;
+  const Vec r163 = r145*c2 + r130*t82 + r148*s2;
+  const Vec r164 = r146*c2 + r131*t82 + r149*s2;
+  const Vec r165 = r105*c4 + r141*t1 + (r90*t0 + (r114*t78 + r117*t79) - r102*s4);
+  const Vec r166 = r106*c4 + (r142*t1 + (r118*t79 + r115*t78 + r91*t0) - r103*s4);
+  const Vec r167 = r107*c4 + (r143*t1 + (r116*t78 + (r119*t79 + r92*t0)) - r104*s4);
+  const Vec r168 = r117*t80 + r129*t83;
+  const Vec r169 = r118*t80 + r130*t83;
+  const Vec r170 = r119*t80 + r131*t83;
+  const Vec r171 = r99 + (r96*t15 - r93*t14);
+  const Vec r172 = r100 + (r97*t15 - r94*t14);
+  const Vec r173 = r101 + (t15*r98 - t14*r95);
+  const Vec r174 = r75 + (r73*t23 - r71*t22);
+  const Vec r175 = r76 + (t23*r74 - t22*r51);
+  const Vec r176 = r77 - t22*r72;
+  const Vec r177 = r147*qd[0] + (r138*qdd[0] + r117*Scalar(63.701298701298704)) - t67*r2;
+  const Vec r178 = r148*qd[0] + (r139*qdd[0] + r118*Scalar(63.701298701298704));
+  const Vec r179 = r149*qd[0] + (r140*qdd[0] + r119*Scalar(63.701298701298704));
+  const Vec r180 = r105*t0
+      + (r84*t10 - r59*t6 - r93*qdd[1] + t48*r8 + (r96*t4 - t45*r14) - r102*qd[1])
+      + (t51*r5 - t52*r6);
+  const Vec r181 = r106*t0 + (r97*t4 - r94*qdd[1] + t10*r85 - t6*r60 - r103*qd[1]);
+  const Vec r182 = r107*t0 + (t10*r86 + (t4*r98 - r95*qdd[1]) - r104*qd[1]);
+  const Vec r183 = r34*t31 - r37*t13 - t29*r12 - r71*t17 + r73*t20 - t37*r19 + t39*r27 - r78*t14
+      + r81*t16;
+  const Vec r184 = r82*t16 + (t20*r74 - t17*r51) - (r79*t14 + t29*r13) - t37*r20;
+  const Vec r185 = r83*t16 - (r80*t14 + (t13*r38 + t17*r72));
+  const Vec r186 = r177*c2 - r150*s2;
+  const Vec r187 = r178*c2 - r151*s2;
+  const Vec r188 = r179*c2 - r152*s2;
+  const Vec r189 = r180*c4 - r153*s4;
+  const Vec r190 = r181*c4 - r154*s4;
+  const Vec r191 = r182*c4 - r155*s4;
+  const Vec r192 = r183*c5 - r156*s5;
+  const Vec r193 = r184*c5 - r157*s5;
+  const Vec r194 = r185*c5 - r158*s5;
   dtau_dq[0] = Scalar(0);
   dtau_dq[1] = r186[0];
   dtau_dq[2] = r159[0];
@@ -4978,7 +4937,7 @@ void inverse_dynamics_derivatives(
   dtau_dqd[33] = r173[1];
   dtau_dqd[34] = r176[1];
   dtau_dqd[35] = r58[1];
-#endif
+  #endif
 }
 
 // d qdd/dq, d qdd/dqd and d qdd/d tau = Minv of forward_dynamics, row-major (dqdd_dq[i*dof + j] = d
