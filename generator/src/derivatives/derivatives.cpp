@@ -224,7 +224,10 @@ LaneVariant lane_jacobian(const Program& p, const Rules& rules, int n, int width
     for (const auto& [name, chunks] : seeds)
       for (const auto& [chunk, list] : chunks) {
         std::vector<std::pair<ex, std::vector<int>>> groups;
-        for (const auto& [c, k] : list) {
+        for (const auto& seed : list) {
+          // Not a structured binding: C++17 does not let a lambda capture one (Clang refuses).
+          const ex& c = seed.first;
+          const int k = seed.second;
           auto g = std::find_if(groups.begin(), groups.end(),
                                 [&](const auto& x) { return x.first.is_equal(c); });
           if (g == groups.end())
