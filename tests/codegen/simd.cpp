@@ -261,3 +261,31 @@ TEST_CASE("Simd batches: Panda within 2 ulp of double", "[codegen][simd]") { che
 TEST_CASE("Simd batches: craig_2r (Parameters<Simd>) within 2 ulp of double", "[codegen][simd]") {
   check_widths<Craig, rt::kSimdWidth>("craig_2r");
 }
+
+TEST_CASE("rt::AlignedVector: 64-byte aligned storage, and batches over it give the same bits", "[codegen][simd]") {
+  auto aligned = [](const double* p) { return reinterpret_cast<std::uintptr_t>(p) % 64 == 0; };
+  for (std::size_t size : {1u, 7u, 8u, 1000u, 6u * 203u}) {
+    rt::AlignedVector v(size, 1.5);
+    INFO("size " << size);
+    CHECK(aligned(v.data()));
+    v.push_back(2.0);  // may reallocate: the new block is aligned too
+    CHECK(aligned(v.data()));
+    const rt::AlignedVector copy = v;
+    CHECK(aligned(copy.data()));
+    CHECK(copy == v);
+  }
+  static_assert(rt::AlignedAllocator<double>::alignment == 64, "one cache line, one AVX-512 vector");
+
+  // The PUMA 560's tau over 203 states (25 full blocks of 8 and a partial one), from
+  // std::vector arrays and from AlignedVector copies of them.
+  constexpr int n = puma560::dof, count = 203;
+  const Batch b = random_batch(n, count, 7u);
+  const rt::AlignedVector q(b.q.begin(), b.q.end()), qd(b.qd.begin(), b.qd.end()), qdd(b.qdd.begin(), b.qdd.end());
+  std::vector<double> plain(n * count);
+  rt::AlignedVector tau(n * count);
+  auto tau_fn = [](const auto* x, const auto* xd, const auto* xdd, auto* t) { puma560::inverse_dynamics(x, xd, xdd, t); };
+  rt::batch(count, tau_fn, rt::in<n>(b.q.data()), rt::in<n>(b.qd.data()), rt::in<n>(b.qdd.data()), rt::out<n>(plain.data()));
+  rt::batch(count, tau_fn, rt::in<n>(q.data()), rt::in<n>(qd.data()), rt::in<n>(qdd.data()), rt::out<n>(tau.data()));
+  CHECK(aligned(tau.data()));
+  CHECK(std::memcmp(plain.data(), tau.data(), sizeof(double) * n * count) == 0);
+}
