@@ -10,10 +10,12 @@
 //   G, dG/dq; forward dynamics, forward_dynamics_derivatives (d qdd/dq, d qdd/dqd and Minv)
 //   batched tau, M           rt::batch<kSimdWidth> over structure-of-arrays states (simd.hpp),
 //                            per configuration, against the scalar tau and M
-// Custom harness: every round times each variant once over the same 1,000 random states (one
-// call per state; CPU time of the thread), in a fixed order; the table gives the median over the
-// rounds of the time per call (per configuration for the batches) and the ratios of those medians. Interleaving the
-// variants in every round keeps the ratios fair on a machine whose speed drifts.
+// Custom harness: every round times each variant over the same 1,000 random states (one call per
+// state; CPU time of the thread; passes over the states repeated to at least 0.2 ms, see timed()),
+// in a fixed order; the table gives the median over the rounds of the time per call (per
+// configuration for the batches) and the ratios of those medians. Interleaving the variants in
+// every round keeps the ratios fair on a machine whose speed drifts. The batches' arrays are
+// 64-byte aligned (rt::AlignedVector), as a user's SIMD arrays should be.
 //
 //   bench_derivatives [rounds [only]]   (default 31 rounds; `only`: just the variants whose name
 //                                       contains it, with tau, M, G and q'' as baselines)
@@ -49,6 +51,8 @@ constexpr int kStates = 1000;
 constexpr double kPi = 3.14159265358979323846;
 
 volatile double g_sink = 0;  // keeps results alive
+
+using rt::AlignedVector;  // the batches' arrays, 64-byte aligned
 
 struct Puma {
   static constexpr int n = puma560::dof;
@@ -105,8 +109,12 @@ struct Bench {
   static constexpr int n = Robot::n;
   using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 2 * n, 1>>;
   std::vector<double> q, qd, qdd, tau;       // array of structures: state k at [k * n]
-  std::vector<double> sq, sqd, sqdd;         // structure of arrays: entry i of state k at [i * kStates + k]
-  std::vector<double> out, out2, out3, soa_out;
+  AlignedVector sq, sqd, sqdd;               // structure of arrays: entry i of state k at [i * kStates + k]
+  std::vector<double> out, out2, out3;
+  AlignedVector soa_out;
+  // The same arrays one double past a cache line: every vector load and store of the batch
+  // then crosses one (what a plain std::vector may give).
+  AlignedVector uq, uqd, uqdd, uout;
   symdyn::bench::KdlSolvers kdl;
   double h = 1e-7;
 
@@ -125,7 +133,7 @@ struct Bench {
       }
     for (int k = 0; k < kStates; ++k) Robot::tau(&q[k * n], &qd[k * n], &qdd[k * n], &tau[k * n]);
     auto soa = [](const std::vector<double>& a) {
-      std::vector<double> s(a.size());
+      AlignedVector s(a.size());
       for (int k = 0; k < kStates; ++k)
         for (int i = 0; i < n; ++i) s[i * kStates + k] = a[k * n + i];
       return s;
@@ -137,6 +145,15 @@ struct Bench {
     out2.resize(n * n * kStates);
     out3.resize(n * n * kStates);
     soa_out.resize(n * n * kStates);
+    auto shifted = [](const AlignedVector& a) {
+      AlignedVector u(a.size() + 1);
+      std::copy(a.begin(), a.end(), u.begin() + 1);
+      return u;
+    };
+    uq = shifted(sq);
+    uqd = shifted(sqd);
+    uqdd = shifted(sqdd);
+    uout.resize(n * kStates + 1);
     // KDL: state k and its 2n perturbations, at k * (2n + 1) + m.
     std::vector<double> kq, kqd, kqdd, ktau;
     for (int k = 0; k < kStates; ++k)
@@ -151,15 +168,23 @@ struct Bench {
     kdl.set_states(kq, kqd, kqdd, ktau);
   }
 
-  // One untimed pass, then the timed one: the variant before it in the round (KDL's finite
+  // One untimed pass, then the timed ones: the variant before it in the round (KDL's finite
   // differences walk megabytes of states) otherwise leaves this one's data and code out of the
-  // caches, which made the PUMA's scalar tau 86 ns instead of 50.
+  // caches, which made the PUMA's scalar tau 86 ns instead of 50. The timed interval repeats the
+  // pass until it is at least kMinInterval long: reading the thread's CPU time is a system call
+  // (1.3 us on this VM), and about one call's worth falls inside every interval. Over a single
+  // pass of 1,000 states that added 1.2 ns to every call, 16% of the PUMA's batched tau.
+  static constexpr double kMinInterval = 200e3;  // ns: the clock's share below 1%
   template <class F>
   static double timed(F&& f) {
-    f();
     const double t0 = now_ns();
     f();
-    return (now_ns() - t0) / kStates;
+    const double once = now_ns() - t0;
+    const int passes =
+        std::clamp(static_cast<int>(std::ceil(kMinInterval / std::max(once, 1.0))), 1, 1000);
+    const double t1 = now_ns();
+    for (int p = 0; p < passes; ++p) f();
+    return (now_ns() - t1) / (static_cast<double>(passes) * kStates);
   }
 
   // Largest |a - b| / max(1, |b|) of the generated derivatives against AutoDiff and KDL; the
@@ -279,6 +304,14 @@ struct Bench {
                          rt::in<n>(sq.data()), rt::in<n>(sqd.data()), rt::in<n>(sqdd.data()), rt::out<n>(soa_out.data()));
                    });
                  }, {}});
+    v.push_back({"batched tau, unaligned", [this] {
+                   return timed([&] {
+                     rt::batch(
+                         kStates, [](const auto* a, const auto* b, const auto* c, auto* t) { Robot::tau(a, b, c, t); },
+                         rt::in<n>(uq.data() + 1), rt::in<n>(uqd.data() + 1), rt::in<n>(uqdd.data() + 1),
+                         rt::out<n>(uout.data() + 1));
+                   });
+                 }, {}});
     v.push_back({"batched M", [this] {
                    return timed([&] {
                      rt::batch(kStates, [](const auto* a, auto* m) { Robot::M(a, m); }, rt::in<n>(sq.data()),
@@ -331,6 +364,8 @@ void run(int rounds, const std::string& only) {
   char batched[64];
   std::snprintf(batched, sizeof batched, "τ batched, Simd<%d>, per configuration", rt::kSimdWidth);
   row(batched, "batched tau", "tau", "× scalar τ");
+  std::snprintf(batched, sizeof batched, "τ batched, arrays 8 bytes off a cache line");
+  row(batched, "batched tau, unaligned", "tau", "× scalar τ");
   std::snprintf(batched, sizeof batched, "M batched, Simd<%d>, per configuration", rt::kSimdWidth);
   row("M (generated, scalar)", "M", "M", "× M");
   row(batched, "batched M", "M", "× scalar M");
