@@ -364,8 +364,7 @@ void run(int rounds, const std::string& only) {
   char batched[64];
   std::snprintf(batched, sizeof batched, "τ batched, Simd<%d>, per configuration", rt::kSimdWidth);
   row(batched, "batched tau", "tau", "× scalar τ");
-  std::snprintf(batched, sizeof batched, "τ batched, arrays 8 bytes off a cache line");
-  row(batched, "batched tau, unaligned", "tau", "× scalar τ");
+  row("τ batched, arrays 8 bytes off a cache line", "batched tau, unaligned", "tau", "× scalar τ");
   std::snprintf(batched, sizeof batched, "M batched, Simd<%d>, per configuration", rt::kSimdWidth);
   row("M (generated, scalar)", "M", "M", "× M");
   row(batched, "batched M", "M", "× scalar M");

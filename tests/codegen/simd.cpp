@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <random>
 #include <vector>
 
@@ -275,6 +276,8 @@ TEST_CASE("rt::AlignedVector: 64-byte aligned storage, and batches over it give 
     CHECK(copy == v);
   }
   static_assert(rt::AlignedAllocator<double>::alignment == 64, "one cache line, one AVX-512 vector");
+  // A size whose bytes overflow std::size_t is refused, as std::allocator refuses it.
+  CHECK_THROWS_AS(rt::AlignedAllocator<double>().allocate(static_cast<std::size_t>(-1) / 4), std::bad_array_new_length);
 
   // The PUMA 560's tau over 203 states (25 full blocks of 8 and a partial one), from
   // std::vector arrays and from AlignedVector copies of them.
