@@ -11,12 +11,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <new>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "symdyn/runtime/simd.hpp"
@@ -291,4 +293,44 @@ TEST_CASE("rt::AlignedVector: 64-byte aligned storage, and batches over it give 
   rt::batch(count, tau_fn, rt::in<n>(q.data()), rt::in<n>(qd.data()), rt::in<n>(qdd.data()), rt::out<n>(tau.data()));
   CHECK(aligned(tau.data()));
   CHECK(std::memcmp(plain.data(), tau.data(), sizeof(double) * n * count) == 0);
+}
+
+TEST_CASE("rt::batch with strides: rows padded to a multiple of W, the same bits as without", "[codegen][simd]") {
+  constexpr int n = puma560::dof, count = 203, stride = 208;  // 203 rounded up to a multiple of 8
+  const Batch b = random_batch(n, count, 11u);
+  auto padded = [&](const std::vector<double>& soa) {  // rows `stride` apart, the padding -7.0
+    rt::AlignedVector p(static_cast<std::size_t>(n) * stride, -7.0);
+    for (int i = 0; i < n; ++i) std::copy(soa.begin() + i * count, soa.begin() + (i + 1) * count, p.begin() + i * stride);
+    return p;
+  };
+  const rt::AlignedVector q = padded(b.q), qd = padded(b.qd), qdd = padded(b.qdd);
+  auto tau_fn = [](const auto* x, const auto* xd, const auto* xdd, auto* t) { puma560::inverse_dynamics(x, xd, xdd, t); };
+  std::vector<double> plain(n * count);
+  rt::batch(count, tau_fn, rt::in<n>(b.q.data()), rt::in<n>(b.qd.data()), rt::in<n>(b.qdd.data()), rt::out<n>(plain.data()));
+
+  // Strided inputs and outputs: the real entries equal the unstrided batch, the padding of the
+  // output rows is left as it was.
+  rt::AlignedVector tau(static_cast<std::size_t>(n) * stride, -7.0);
+  rt::batch(count, tau_fn, rt::in<n>(q.data(), stride), rt::in<n>(qd.data(), stride), rt::in<n>(qdd.data(), stride),
+            rt::out<n>(tau.data(), stride));
+  int differ = 0, padding_written = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < count; ++k) differ += std::memcmp(&tau[i * stride + k], &plain[i * count + k], sizeof(double)) != 0;
+    for (int k = count; k < stride; ++k) padding_written += tau[i * stride + k] != -7.0;
+  }
+  CHECK(differ == 0);
+  CHECK(padding_written == 0);
+
+  // Strided inputs, an unstrided output; a stride equal to count is the same as none.
+  std::vector<double> mixed(n * count);
+  rt::batch(count, tau_fn, rt::in<n>(q.data(), stride), rt::in<n>(qd.data(), stride), rt::in<n>(qdd.data(), stride),
+            rt::out<n>(mixed.data(), count));
+  CHECK(std::memcmp(mixed.data(), plain.data(), sizeof(double) * n * count) == 0);
+
+  // A stride below count would make rows overlap: refused before anything is written.
+  std::vector<double> untouched(n * count, -7.0);
+  CHECK_THROWS_AS(rt::batch(count, tau_fn, rt::in<n>(b.q.data()), rt::in<n>(b.qd.data(), count - 1), rt::in<n>(b.qdd.data()),
+                            rt::out<n>(untouched.data())),
+                  std::invalid_argument);
+  CHECK(std::all_of(untouched.begin(), untouched.end(), [](double x) { return x == -7.0; }));
 }

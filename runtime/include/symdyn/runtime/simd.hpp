@@ -22,7 +22,9 @@
 // Batches: rt::batch<W>(count, f, rt::in<N>(q), ..., rt::out<M>(tau)) calls f on blocks of W
 // states, with const Simd<W>* for each input and Simd<W>* for each output. The arrays are
 // STRUCTURE OF ARRAYS: entry i of state k is array[i * count + k] (joint 1 of every state, then
-// joint 2, ...), so a block is one vector load per entry. A last block of fewer than W states
+// joint 2, ...), so a block is one vector load per entry; rt::in<N>(array, stride) and
+// rt::out<N>(array, stride) take rows `stride` >= count doubles apart instead (for example
+// count rounded up to a multiple of W, so that every row of an aligned array is aligned). A last block of fewer than W states
 // (count not a multiple of W) is padded with copies of its first state, computed, and only its
 // real lanes are stored. Each block is one call of a function into which f, and everything f
 // calls, is inlined (GCC's and Clang's flatten; functions marked noinline stay calls): the
@@ -51,6 +53,7 @@
 #include <cstddef>
 #include <cstring>
 #include <new>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -416,22 +419,25 @@ struct AlignedAllocator {
 using AlignedVector = std::vector<double, AlignedAllocator<double>>;
 
 // N entries per state (e.g. dof for q, dof * dof for M), of `count` states: entry i of state k at
-// data[i * count + k].
+// data[i * count + k], or at data[i * stride + k] with a stride (rows `stride` >= count doubles
+// apart: count rounded up to a multiple of W keeps every row of an aligned array aligned).
 template <int N>
 struct In {
   const double* data;
+  long stride = 0;  // 0: count
 };
 template <int N>
 struct Out {
   double* data;
+  long stride = 0;  // 0: count
 };
 template <int N>
-In<N> in(const double* data) {
-  return {data};
+In<N> in(const double* data, long stride = 0) {
+  return {data, stride};
 }
 template <int N>
-Out<N> out(double* data) {
-  return {data};
+Out<N> out(double* data, long stride = 0) {
+  return {data, stride};
 }
 
 namespace simd_detail {
@@ -439,46 +445,49 @@ namespace simd_detail {
 template <int W, class A>
 struct Slot;
 
-// An input: its array, and a block's vectors of it (entry i of the block's W states, from
-// data[i * count + k] on).
+// An input: its array with its rows `ld` doubles apart, and a block's vectors of it (entry i of
+// the block's W states, from data[i * ld + k] on).
 template <int W, int N>
 struct Slot<W, In<N>> {
   const double* data;
+  long ld;
   struct Block {
     Simd<W> v[N];
     const Simd<W>* arg() const { return v; }
   };
-  SYMDYN_BATCH_INLINE void load(Block& b, long count, long k) const {
-    for (int i = 0; i < N; ++i) b.v[i] = Simd<W>::load(data + i * count + k);
+  SYMDYN_BATCH_INLINE void load(Block& b, long k) const {
+    for (int i = 0; i < N; ++i) b.v[i] = Simd<W>::load(data + i * ld + k);
   }
-  SYMDYN_BATCH_INLINE void store(const Block&, long, long) const {}
+  SYMDYN_BATCH_INLINE void store(const Block&, long) const {}
   // The last block, `lanes` < W states, into `scratch` (N * W doubles, a block of W states with
-  // count W), padded with copies of its first state; the slot returned reads the scratch.
-  Slot part(double* scratch, long count, long k, int lanes) const {
+  // rows W apart), padded with copies of its first state; the slot returned reads the scratch.
+  Slot part(double* scratch, long k, int lanes) const {
     for (int i = 0; i < N; ++i)
-      for (int l = 0; l < W; ++l) scratch[i * W + l] = data[i * count + k + (l < lanes ? l : 0)];
-    return {scratch};
+      for (int l = 0; l < W; ++l) scratch[i * W + l] = data[i * ld + k + (l < lanes ? l : 0)];
+    return {scratch, W};
   }
-  void unpart(const Slot&, long, long, int) const {}
+  void unpart(const Slot&, long, int) const {}
 };
 
 template <int W, int N>
 struct Slot<W, Out<N>> {
   double* data;
+  long ld;
   struct Block {
     Simd<W> v[N];
     Simd<W>* arg() { return v; }
   };
-  SYMDYN_BATCH_INLINE void load(Block&, long, long) const {}
-  SYMDYN_BATCH_INLINE void store(const Block& b, long count, long k) const {
-    double* const p = data + k;  // a local: read through `this` it would be reloaded after each store
-    for (int i = 0; i < N; ++i) b.v[i].store(p + i * count);
+  SYMDYN_BATCH_INLINE void load(Block&, long) const {}
+  SYMDYN_BATCH_INLINE void store(const Block& b, long k) const {
+    double* const p = data + k;  // locals: read through `this` they would be reloaded after each store
+    const long stride = ld;
+    for (int i = 0; i < N; ++i) b.v[i].store(p + i * stride);
   }
-  Slot part(double* scratch, long, long, int) const { return {scratch}; }
+  Slot part(double* scratch, long, int) const { return {scratch, W}; }
   // The real lanes of the last block, from the scratch of part().
-  void unpart(const Slot& s, long count, long k, int lanes) const {
+  void unpart(const Slot& s, long k, int lanes) const {
     for (int i = 0; i < N; ++i)
-      for (int l = 0; l < lanes; ++l) data[i * count + k + l] = s.data[i * W + l];
+      for (int l = 0; l < lanes; ++l) data[i * ld + k + l] = s.data[i * W + l];
   }
 };
 
@@ -507,11 +516,11 @@ template <int W, class F, class... S, std::size_t... I>
 #elif defined(__GNUC__)
 [[gnu::noinline, gnu::noclone, gnu::flatten]]  // noclone: the last block's call is the same code
 #endif
-void run_block(F& f, const std::tuple<S...>& slots, long count, long k, std::index_sequence<I...>) {
+void run_block(F& f, const std::tuple<S...>& slots, long k, std::index_sequence<I...>) {
   std::tuple<Uninitialized<typename S::Block>...> blocks;
-  (std::get<I>(slots).load(std::get<I>(blocks).block, count, k), ...);
+  (std::get<I>(slots).load(std::get<I>(blocks).block, k), ...);
   f(std::get<I>(blocks).block.arg()...);
-  (std::get<I>(slots).store(std::get<I>(blocks).block, count, k), ...);
+  (std::get<I>(slots).store(std::get<I>(blocks).block, k), ...);
 }
 
 // The full blocks, then the last, partial one through scratch arrays of one block (the same
@@ -520,16 +529,26 @@ template <int W, class F, class... S, std::size_t... I>
 void run_blocks(int count, F& f, const std::tuple<S...>& slots, std::index_sequence<I...> seq) {
   const long n = count;
   long k = 0;
-  for (; k + W <= n; k += W) run_block<W>(f, slots, n, k, seq);
+  for (; k + W <= n; k += W) run_block<W>(f, slots, k, seq);
   if (k < n) {
     const int lanes = static_cast<int>(n - k);
     double scratch[scratch_size<S...>()];
     std::size_t offsets[sizeof...(S) + 1] = {0, (sizeof(typename S::Block) / sizeof(double))...};
     for (std::size_t i = 1; i <= sizeof...(S); ++i) offsets[i] += offsets[i - 1];
-    const std::tuple<S...> parts{std::get<I>(slots).part(scratch + offsets[I], n, k, lanes)...};
-    run_block<W>(f, parts, W, 0, seq);
-    (std::get<I>(slots).unpart(std::get<I>(parts), n, k, lanes), ...);
+    const std::tuple<S...> parts{std::get<I>(slots).part(scratch + offsets[I], k, lanes)...};
+    run_block<W>(f, parts, 0, seq);
+    (std::get<I>(slots).unpart(std::get<I>(parts), k, lanes), ...);
   }
+}
+
+// The distance of one array's rows: its stride, or count without one. A stride below count
+// would make the rows overlap.
+template <class A>
+long leading_dimension(const A& array, int count) {
+  if (array.stride == 0) return count;
+  if (array.stride < count)
+    throw std::invalid_argument("symdyn::rt::batch: an array's stride must be 0 (count) or at least count");
+  return array.stride;
 }
 
 }  // namespace simd_detail
@@ -537,7 +556,8 @@ void run_blocks(int count, F& f, const std::tuple<S...>& slots, std::index_seque
 // f(args...) for every block of W of the `count` states, structure of arrays (see the top).
 template <int W = kSimdWidth, class F, class... A>
 void batch(int count, F&& f, const A&... arrays) {
-  const std::tuple<simd_detail::Slot<W, A>...> slots{simd_detail::Slot<W, A>{arrays.data}...};
+  const std::tuple<simd_detail::Slot<W, A>...> slots{
+      simd_detail::Slot<W, A>{arrays.data, simd_detail::leading_dimension(arrays, count)}...};
   simd_detail::run_blocks<W>(count, f, slots, std::index_sequence_for<A...>{});
 }
 
