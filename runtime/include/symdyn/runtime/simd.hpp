@@ -20,23 +20,23 @@
 //               lanes need no branch.
 //
 // Batches: rt::batch<W>(count, f, rt::in<N>(q), ..., rt::out<M>(tau)) calls f on blocks of W
-// states, with const Simd<W>* for each input and Simd<W>* for each output. The arrays are
-// STRUCTURE OF ARRAYS: entry i of state k is array[i * count + k] (joint 1 of every state, then
-// joint 2, ...), so a block is one vector load per entry; rt::in<N>(array, stride) and
-// rt::out<N>(array, stride) take rows `stride` >= count doubles apart instead (for example
-// count rounded up to a multiple of W, so that every row of an aligned array is aligned). A last block of fewer than W states
-// (count not a multiple of W) is padded with copies of its first state, computed, and only its
-// real lanes are stored. Each block is one call of a function into which f, and everything f
-// calls, is inlined (GCC's and Clang's flatten; functions marked noinline stay calls): the
-// block's vectors then go from the arrays straight into the generated code (GCC keeps the ones
-// it has no register for in stack slots), and the generated function's constants are loaded once
-// per block, where they are used, instead of being hoisted out of the loop of blocks to stay live
-// across it. Arrays may have any alignment; rt::AlignedVector gives 64-byte aligned ones, whose
-// rows are then aligned too when count is a multiple of W (the PUMA 560's batched tau is 6% faster
-// on them here: no load or store crosses a cache line). Built with
-// AddressSanitizer, the block function is not flattened (f stays a call): ASan's instrumentation
-// of one function holding a whole inlined header made GCC take about 11 minutes for one test
-// file in CI's sanitizer build (under 5 without flatten); the results are the same. Example:
+// states, with const Simd<W>* for each input and Simd<W>* for each output. The arrays are STRUCTURE
+// OF ARRAYS: entry i of state k is array[i * count + k] (joint 1 of every state, then joint 2,
+// ...), so a block is one vector load per entry; rt::in<N>(array, stride) and rt::out<N>(array,
+// stride) take rows `stride` >= count doubles apart instead (for example count rounded up to a
+// multiple of W, so that every row of an aligned array is aligned). A last block of fewer than W
+// states (count not a multiple of W) is padded with copies of its first state, computed, and only
+// its real lanes are stored. Each block is one call of a function into which f, and everything f
+// calls, is inlined (GCC's and Clang's flatten; functions marked noinline stay calls): the block's
+// vectors then go from the arrays straight into the generated code (GCC keeps the ones it has no
+// register for in stack slots), and the generated function's constants are loaded once per block,
+// where they are used, instead of being hoisted out of the loop of blocks to stay live across it.
+// Arrays may have any alignment; rt::AlignedVector gives 64-byte aligned ones, whose rows are then
+// aligned too when count is a multiple of W, or with a stride (the PUMA 560's batched tau is 5-8%
+// faster on them here: no load or store crosses a cache line). Built with AddressSanitizer, the
+// block function is not flattened (f stays a call): ASan's instrumentation of one function holding
+// a whole inlined header made GCC take about 11 minutes for one test file in CI's sanitizer build
+// (under 5 without flatten); the results are the same. Example:
 //
 //   auto tau_fn = [](const auto* q, const auto* qd, const auto* qdd, auto* tau) {
 //     puma560::inverse_dynamics(q, qd, qdd, tau);
